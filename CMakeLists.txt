@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(riser_dsmc VERSION 0.1.0 LANGUAGES C CXX)
+
+# Build configuration ---------------------------------------------------------------
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(RISER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RISER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Dependencies: each one is used for what it is best at (see README, "Dependencies").
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # small dense vectors, sparse fallback solver
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)   # fast Poisson solves, spectra
+find_package(HDF5 REQUIRED COMPONENTS C)      # run output
+find_package(GSL REQUIRED)                    # quadrature, root finding, special functions
+find_package(yaml-cpp REQUIRED)               # input files
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 CONFIG QUIET)              # header-only; Debian ships no config file
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# One warning policy for every target.
+add_library(riser_warnings INTERFACE)
+target_compile_options(riser_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# Modules, in dependency order (CONVENTIONS.md, pattern 15).
+add_subdirectory(core)
+add_subdirectory(gas)
+add_subdirectory(agglomeration)
+add_subdirectory(dsmc)
+add_subdirectory(postproc)
+add_subdirectory(app)
+
+if(RISER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(RISER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

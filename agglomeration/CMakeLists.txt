@@ -1,0 +1,1 @@
+# agglomeration module: see README.md. Filled in by its issue.

@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("riser-dsmc (under construction)"); return 0; }

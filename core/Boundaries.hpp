@@ -1,0 +1,39 @@
+#pragma once
+/// \file What lies at each side of the domain, shared by the gas and the particle phase.
+///
+/// YAML:
+///   boundaries:
+///     left:   {type: wall}                         # wall | periodic; slip: false
+///     right:  {type: wall}
+///     bottom: {type: inlet, gas_velocity: 0.46 m/s} # superficial velocity
+///     top:    {type: outlet, pressure: 0 Pa}
+/// A wall may move tangentially (`velocity`, the lid of a cavity). Periodic sides come in
+/// pairs (left with right, bottom with top).
+
+#include "core/Config.hpp"
+
+namespace riser::core {
+
+enum class BoundaryKind { Wall, Periodic, Inlet, Outlet };
+
+struct Boundary {
+  BoundaryKind kind = BoundaryKind::Wall;
+  bool slip = false;             ///< wall: free-slip instead of no-slip for the gas
+  double wall_velocity = 0.0;    ///< wall: tangential velocity, m/s (moving lid)
+  double gas_velocity = 0.0;     ///< inlet: superficial gas velocity normal to the side, m/s
+  double pressure = 0.0;         ///< outlet: static pressure, Pa
+};
+
+struct Boundaries {
+  Boundary left, right, bottom, top;
+
+  bool periodicX() const { return left.kind == BoundaryKind::Periodic; }
+  bool periodicY() const { return bottom.kind == BoundaryKind::Periodic; }
+
+  /// Reads `boundaries:`; defaults are the riser of seed 000 (walls, bottom inlet, top outlet).
+  static Boundaries fromYaml(const Node& node);
+  /// All four sides periodic: the verification boxes.
+  static Boundaries periodicBox();
+};
+
+}  // namespace riser::core

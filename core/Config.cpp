@@ -1,0 +1,476 @@
+#include "core/Config.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/Units.hpp"
+
+namespace riser::core {
+
+// What one accessor read: enough to print the resolved configuration and the reference.
+struct Record {
+  std::string value;   // as used, YAML flow text, SI
+  std::string unit;    // SI unit, "" when dimensionless or not numeric
+  std::string def;     // default as text, "" when required
+  std::string allowed;
+  std::string doc;
+};
+
+struct Config::State {
+  std::string source;        // file name for messages
+  std::string text;          // original text
+  YAML::Node doc;
+  std::set<std::string> overridden;               // paths set from the command line
+  std::map<std::string, Record> records;          // path -> what was read
+  std::vector<std::string> order;                 // paths in the order first read
+  std::set<std::string> sections;                 // section paths that were opened
+
+  void record(const std::string& path, Record r) {
+    if (records.emplace(path, r).second) order.push_back(path);
+    else records[path] = std::move(r);
+  }
+};
+
+namespace {
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::vector<std::string> split(std::string_view path) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const auto dot = path.find('.', start);
+    out.emplace_back(path.substr(start, dot == std::string_view::npos ? dot : dot - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return out;
+}
+
+// The YAML node at a dotted path, or an undefined node. Never inserts.
+YAML::Node lookup(const YAML::Node& root, const std::string& path) {
+  if (path.empty()) return root;
+  YAML::Node current = root;
+  for (const auto& part : split(path)) {
+    if (!current.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& const_current = current;
+    YAML::Node next = const_current[part];
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    current = next;
+  }
+  return current;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string formatNumber(double v) { return fmt::format("{}", v); }
+
+std::string nodeKind(const YAML::Node& n) {
+  if (n.IsMap()) return "a section (map)";
+  if (n.IsSequence()) return "a list";
+  if (n.IsNull()) return "nothing (null)";
+  return "'" + n.Scalar() + "'";
+}
+
+}  // namespace
+
+// ---- Range ------------------------------------------------------------------------
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  const bool above = min_open ? v > min : v >= min;
+  const bool below = max_open ? v < max : v <= max;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  const bool no_min = std::isinf(min), no_max = std::isinf(max);
+  if (no_min && no_max) return "any";
+  if (no_max) return fmt::format("{} {}", min_open ? ">" : ">=", formatNumber(min));
+  if (no_min) return fmt::format("{} {}", max_open ? "<" : "<=", formatNumber(max));
+  return fmt::format("{}{}, {}{}", min_open ? '(' : '[', formatNumber(min), formatNumber(max),
+                     max_open ? ')' : ']');
+}
+
+// ---- Config -----------------------------------------------------------------------
+
+Config::Config(std::shared_ptr<State> state) : m_state(std::move(state)) {}
+
+Config Config::fromString(const std::string& text, const std::string& source) {
+  auto state = std::make_shared<State>();
+  state->source = source;
+  state->text = text;
+  try {
+    state->doc = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
+                                  e.mark.column + 1, e.msg));
+  }
+  if (state->doc.IsNull()) state->doc = YAML::Node(YAML::NodeType::Map);
+  if (!state->doc.IsMap()) {
+    throw ConfigError(fmt::format("{}:1:1: the configuration must be a map of sections", source));
+  }
+  return Config(std::move(state));
+}
+
+Config Config::fromFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(fmt::format("{}: cannot open the configuration file", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return fromString(buffer.str(), path);
+}
+
+void Config::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ConfigError(fmt::format("--set {}: expected path.to.key=value", assignment));
+  }
+  const std::string path(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(fmt::format("--set {}: cannot parse value '{}': {}", path, value, e.msg));
+  }
+  const auto parts = split(path);
+  YAML::Node current = m_state->doc;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = current[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      current[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = current[parts[i]];
+    } else if (!next.IsMap()) {
+      throw ConfigError(fmt::format("--set {}: '{}' is not a section", path, join("", parts[i])));
+    }
+    current = next;
+  }
+  current[parts.back()] = parsed;
+  m_state->overridden.insert(path);
+}
+
+Node Config::root() const { return Node(m_state, ""); }
+
+const std::string& Config::sourceText() const { return m_state->text; }
+const std::string& Config::sourceName() const { return m_state->source; }
+
+void Config::checkAllKeysUsed() const {
+  const State& s = *m_state;
+  // Valid names under a section: whatever the code asked for there.
+  auto validUnder = [&](const std::string& parent) {
+    std::set<std::string> names;
+    auto add = [&](const std::string& full) {
+      if (parent.empty() ? true : full.rfind(parent + ".", 0) == 0) {
+        const std::string rest = parent.empty() ? full : full.substr(parent.size() + 1);
+        names.insert(rest.substr(0, rest.find('.')));
+      }
+    };
+    for (const auto& [p, r] : s.records) add(p);
+    for (const auto& p : s.sections) if (!p.empty()) add(p);
+    return names;
+  };
+  auto walk = [&](auto&& self, const YAML::Node& map, const std::string& path) -> void {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const std::string full = join(path, key);
+      const bool known = s.records.count(full) > 0 || s.sections.count(full) > 0;
+      if (known) {
+        if (it->second.IsMap() && s.sections.count(full)) self(self, it->second, full);
+        continue;
+      }
+      const auto valid = validUnder(path);
+      std::vector<std::pair<std::size_t, std::string>> ranked;
+      for (const auto& v : valid) ranked.emplace_back(editDistance(key, v), v);
+      std::sort(ranked.begin(), ranked.end());
+      std::string hint;
+      if (!ranked.empty() && ranked.front().first <= std::max<std::size_t>(2, key.size() / 3)) {
+        hint = fmt::format("; did you mean '{}'?", ranked.front().second);
+      }
+      std::vector<std::string> names(valid.begin(), valid.end());
+      const std::string where = s.overridden.count(full)
+                                    ? fmt::format("--set {}", full)
+                                    : fmt::format("{}:{}:{}", s.source, it->first.Mark().line + 1,
+                                                  it->first.Mark().column + 1);
+      throw ConfigError(fmt::format("{}: unknown key '{}'{} Valid keys{}: {}", where, full, hint,
+                                    path.empty() ? "" : " in '" + path + "'",
+                                    names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "))));
+    }
+  };
+  walk(walk, s.doc, "");
+}
+
+std::string Config::resolvedYaml() const {
+  // Build an ordered tree of the recorded paths, then print it as block YAML.
+  struct Tree {
+    std::vector<std::pair<std::string, Tree>> children;
+    const Record* leaf = nullptr;
+    Tree& at(const std::string& name) {
+      for (auto& [n, t] : children) if (n == name) return t;
+      children.emplace_back(name, Tree{});
+      return children.back().second;
+    }
+  } root;
+  for (const auto& path : m_state->order) {
+    Tree* t = &root;
+    for (const auto& part : split(path)) t = &t->at(part);
+    t->leaf = &m_state->records.at(path);
+  }
+  std::string out;
+  auto emit = [&](auto&& self, const Tree& t, int depth) -> void {
+    for (const auto& [name, child] : t.children) {
+      out += std::string(2 * depth, ' ') + name + ":";
+      if (child.leaf) {
+        out += " " + child.leaf->value;
+        std::string note = child.leaf->unit;
+        if (child.leaf->def.empty() == false && child.leaf->def == child.leaf->value) {
+          note += note.empty() ? "default" : ", default";
+        }
+        if (!note.empty()) out += "  # " + note;
+        out += "\n";
+      } else {
+        out += "\n";
+        self(self, child, depth + 1);
+      }
+    }
+  };
+  emit(emit, root, 0);
+  return out;
+}
+
+std::string Config::reference() const {
+  std::string out = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& path : m_state->order) {
+    const Record& r = m_state->records.at(path);
+    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", path, r.unit.empty() ? "–" : r.unit,
+                       r.def.empty() ? "required" : "`" + r.def + "`", r.allowed, r.doc);
+  }
+  return out;
+}
+
+// ---- Node -------------------------------------------------------------------------
+
+Node::Node(std::shared_ptr<Config::State> state, std::string path)
+    : m_state(std::move(state)), m_path(std::move(path)) {
+  m_state->sections.insert(m_path);
+}
+
+std::string Node::location(std::string_view key) const {
+  const std::string full = key.empty() ? m_path : join(m_path, key);
+  if (m_state->overridden.count(full)) return "--set " + full;
+  // The mark of the key itself, found by looking it up in its parent map.
+  YAML::Node parent = lookup(m_state->doc, m_path);
+  if (!key.empty() && parent.IsMap()) {
+    for (auto it = parent.begin(); it != parent.end(); ++it) {
+      if (it->first.as<std::string>() == key) {
+        return fmt::format("{}:{}:{}", m_state->source, it->first.Mark().line + 1,
+                           it->first.Mark().column + 1);
+      }
+    }
+  }
+  const YAML::Node self = lookup(m_state->doc, m_path);
+  if (self.IsDefined() && self.Mark().line >= 0) {
+    return fmt::format("{}:{}:{}", m_state->source, self.Mark().line + 1, self.Mark().column + 1);
+  }
+  return m_state->source;
+}
+
+void Node::fail(std::string_view key, const std::string& message) const {
+  const std::string full = key.empty() ? m_path : join(m_path, key);
+  throw ConfigError(fmt::format("{}: {}: {}", location(key), full, message));
+}
+
+bool Node::has(std::string_view key) const {
+  const YAML::Node n = lookup(m_state->doc, join(m_path, key));
+  return n.IsDefined() && !n.IsNull();
+}
+
+bool Node::isMap(std::string_view key) const {
+  return lookup(m_state->doc, join(m_path, key)).IsMap();
+}
+
+std::vector<std::string> Node::keys() const {
+  std::vector<std::string> out;
+  const YAML::Node self = lookup(m_state->doc, m_path);
+  if (self.IsMap()) for (auto it = self.begin(); it != self.end(); ++it) out.push_back(it->first.as<std::string>());
+  return out;
+}
+
+Node Node::child(std::string_view key) const {
+  const YAML::Node n = lookup(m_state->doc, join(m_path, key));
+  if (n.IsDefined() && !n.IsNull() && !n.IsMap()) {
+    fail(key, fmt::format("expected a section (map of keys), got {}", nodeKind(n)));
+  }
+  return Node(m_state, join(m_path, key));
+}
+
+namespace {
+
+// Reads one scalar as a quantity of the dimension of `unit`.
+double scalarQuantity(const Node& node, std::string_view key, const YAML::Node& n, std::string_view unit) {
+  if (!n.IsScalar()) node.fail(key, fmt::format("expected a number{}, got {}",
+                                                unit.empty() ? "" : " in " + std::string(unit), nodeKind(n)));
+  Quantity q;
+  try {
+    q = parseQuantity(n.Scalar());
+  } catch (const std::invalid_argument& e) {
+    node.fail(key, fmt::format("expected a number{}: {}", unit.empty() ? "" : " in " + std::string(unit), e.what()));
+  }
+  const Dimension want = unit.empty() ? Dimension{} : parseUnit(unit).dimension;
+  if (q.dimension == Dimension{}) return q.value;  // a bare number is SI
+  if (!(q.dimension == want)) {
+    node.fail(key, fmt::format("'{}' has units of {}, expected {} ({})", n.Scalar(), q.dimension.str(),
+                               unit.empty() ? "a plain number" : std::string(unit), want.str()));
+  }
+  return q.value;
+}
+
+}  // namespace
+
+// Shared body of the numeric accessors: read (or default), check integrality and range, record.
+double Node::readNumeric(std::string_view key, std::string_view unit, std::optional<double> def,
+                         Range range, std::string_view doc, bool integral) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  const std::string what = unit.empty() ? "a number" : "in " + std::string(unit);
+  double v = 0.0;
+  if (n.IsDefined() && !n.IsNull()) {
+    v = scalarQuantity(*this, key, n, unit);
+  } else if (def) {
+    v = *def;
+  } else {
+    fail(key, fmt::format("required key is missing ({}{})", what, doc.empty() ? "" : ": " + std::string(doc)));
+  }
+  if (integral && v != std::floor(v)) fail(key, fmt::format("expected a whole number, got {}", formatNumber(v)));
+  if (!range.contains(v)) {
+    fail(key, fmt::format("value {}{} is out of range; allowed: {}", formatNumber(v),
+                          unit.empty() ? "" : " " + std::string(unit), range.describe()));
+  }
+  m_state->record(full, {formatNumber(v), std::string(unit), def ? formatNumber(*def) : std::string(),
+                         range.describe(), std::string(doc)});
+  return v;
+}
+
+double Node::quantity(std::string_view key, std::string_view unit, Range range, std::string_view doc) const {
+  return readNumeric(key, unit, std::nullopt, range, doc, false);
+}
+
+double Node::quantity(std::string_view key, std::string_view unit, double def, Range range,
+                      std::string_view doc) const {
+  return readNumeric(key, unit, def, range, doc, false);
+}
+
+double Node::number(std::string_view key, Range range, std::string_view doc) const {
+  return readNumeric(key, "", std::nullopt, range, doc, false);
+}
+
+double Node::number(std::string_view key, double def, Range range, std::string_view doc) const {
+  return readNumeric(key, "", def, range, doc, false);
+}
+
+long Node::integer(std::string_view key, Range range, std::string_view doc) const {
+  return static_cast<long>(readNumeric(key, "", std::nullopt, range, doc, true));
+}
+
+long Node::integer(std::string_view key, long def, Range range, std::string_view doc) const {
+  return static_cast<long>(readNumeric(key, "", static_cast<double>(def), range, doc, true));
+}
+
+bool Node::flag(std::string_view key, bool def, std::string_view doc) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  bool v = def;
+  if (n.IsDefined() && !n.IsNull()) {
+    if (!n.IsScalar()) fail(key, fmt::format("expected true or false, got {}", nodeKind(n)));
+    const std::string s = n.Scalar();
+    if (s == "true" || s == "yes" || s == "on") v = true;
+    else if (s == "false" || s == "no" || s == "off") v = false;
+    else fail(key, fmt::format("expected true or false, got '{}'", s));
+  }
+  m_state->record(full, {v ? "true" : "false", "", def ? "true" : "false", "true, false", std::string(doc)});
+  return v;
+}
+
+std::string Node::text(std::string_view key, std::string_view def, std::string_view doc) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  std::string v(def);
+  if (n.IsDefined() && !n.IsNull()) {
+    if (!n.IsScalar()) fail(key, fmt::format("expected text, got {}", nodeKind(n)));
+    v = n.Scalar();
+  }
+  m_state->record(full, {fmt::format("\"{}\"", v), "", fmt::format("\"{}\"", def), "text", std::string(doc)});
+  return v;
+}
+
+std::string Node::choice(std::string_view key, const std::vector<std::string>& allowed,
+                         std::string_view def, std::string_view doc) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  std::string v(def);
+  if (n.IsDefined() && !n.IsNull()) {
+    if (!n.IsScalar()) fail(key, fmt::format("expected one of {}, got {}", fmt::join(allowed, ", "), nodeKind(n)));
+    v = n.Scalar();
+  }
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    fail(key, fmt::format("unknown name '{}'; allowed: {}", v, fmt::join(allowed, ", ")));
+  }
+  m_state->record(full, {v, "", std::string(def), fmt::format("{}", fmt::join(allowed, ", ")), std::string(doc)});
+  return v;
+}
+
+std::vector<double> Node::quantities(std::string_view key, std::string_view unit,
+                                     const std::vector<double>& def, Range range,
+                                     std::string_view doc) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  std::vector<double> v = def;
+  if (n.IsDefined() && !n.IsNull()) {
+    v.clear();
+    if (n.IsScalar()) v.push_back(scalarQuantity(*this, key, n, unit));
+    else if (n.IsSequence()) for (const auto& item : n) v.push_back(scalarQuantity(*this, key, item, unit));
+    else fail(key, fmt::format("expected a list of numbers, got {}", nodeKind(n)));
+  }
+  for (double x : v) {
+    if (!range.contains(x)) {
+      fail(key, fmt::format("value {} is out of range; allowed: {}", formatNumber(x), range.describe()));
+    }
+  }
+  auto listText = [](const std::vector<double>& xs) {
+    std::vector<std::string> parts;
+    for (double x : xs) parts.push_back(formatNumber(x));
+    return fmt::format("[{}]", fmt::join(parts, ", "));
+  };
+  m_state->record(full, {listText(v), std::string(unit), listText(def), range.describe(), std::string(doc)});
+  return v;
+}
+
+std::vector<double> Node::numbers(std::string_view key, const std::vector<double>& def, Range range,
+                                  std::string_view doc) const {
+  return quantities(key, "", def, range, doc);
+}
+
+}  // namespace riser::core

@@ -1,0 +1,38 @@
+#include "core/Grid.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace riser::core {
+
+Grid Grid::uniform(int nx, int ny, double width, double height, double depth) {
+  if (nx < 3 || ny < 3) throw std::invalid_argument("grid needs at least 3 cells in each direction");
+  if (!(width > 0.0 && height > 0.0 && depth > 0.0)) {
+    throw std::invalid_argument("grid width, height and depth must be positive");
+  }
+  Grid g;
+  g.nx = nx;
+  g.ny = ny;
+  g.width = width;
+  g.height = height;
+  g.depth = depth;
+  g.dx = width / nx;
+  g.dy = height / ny;
+  return g;
+}
+
+Grid Grid::fromYaml(const Node& geometry, double default_depth) {
+  const double width = geometry.quantity("width", "m", Range::positive(), "domain width (lateral, x)");
+  const double height = geometry.quantity("height", "m", Range::positive(), "domain height (vertical, y)");
+  const long nx = geometry.integer("nx", Range::closed(3, 100000), "cells across the width");
+  const long ny = geometry.integer("ny", Range::closed(3, 100000), "cells along the height");
+  const double depth = geometry.quantity("depth", "m", default_depth, Range::positive(),
+                                         "out-of-plane depth of the pseudo-3D slab (default: one particle diameter, seed 000 sec. 2.2)");
+  return uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
+}
+
+int Grid::column(double x) const { return std::clamp(static_cast<int>(x / dx), 0, nx - 1); }
+int Grid::row(double y) const { return std::clamp(static_cast<int>(y / dy), 0, ny - 1); }
+
+}  // namespace riser::core

@@ -1,0 +1,268 @@
+#include "core/Hdf5.hpp"
+
+#include <numeric>
+
+namespace riser::core::h5 {
+namespace {
+
+hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw Error("HDF5: cannot " + what);
+  return id;
+}
+
+void checkStatus(herr_t status, const std::string& what) {
+  if (status < 0) throw Error("HDF5: cannot " + what);
+}
+
+hsize_t product(const std::vector<hsize_t>& dims) {
+  return std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
+}
+
+void writeTyped(hid_t loc, const std::string& name, const void* data, hid_t type,
+                const std::vector<hsize_t>& dims, std::string_view units) {
+  Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "create dataspace"));
+  if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
+  H5Pset_create_intermediate_group(lcpl.id(), 1);
+  Handle set(check(H5Dcreate2(loc, name.c_str(), type, space.id(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT),
+                   "create dataset '" + name + "'"));
+  checkStatus(H5Dwrite(set.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write '" + name + "'");
+  setAttribute(set.id(), "units", units);
+}
+
+}  // namespace
+
+Handle::Handle(hid_t id) : m_id(id) {}
+Handle::~Handle() {
+  if (m_id < 0) return;
+  switch (H5Iget_type(m_id)) {
+    case H5I_FILE: H5Fclose(m_id); break;
+    case H5I_GROUP: H5Gclose(m_id); break;
+    case H5I_DATASET: H5Dclose(m_id); break;
+    case H5I_DATASPACE: H5Sclose(m_id); break;
+    case H5I_DATATYPE: H5Tclose(m_id); break;
+    case H5I_ATTR: H5Aclose(m_id); break;
+    case H5I_GENPROP_LST: H5Pclose(m_id); break;
+    default: H5Oclose(m_id); break;
+  }
+}
+Handle::Handle(Handle&& other) noexcept : m_id(other.m_id) { other.m_id = -1; }
+Handle& Handle::operator=(Handle&& other) noexcept {
+  if (this != &other) {
+    Handle discard(m_id);
+    m_id = other.m_id;
+    other.m_id = -1;
+  }
+  return *this;
+}
+
+File::File(const std::string& path, Mode mode) : m_path(path) {
+  // Silence HDF5's own error printing: every failure is reported through h5::Error.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hid_t id = -1;
+  if (mode == Mode::Create) {
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+    H5Pset_link_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+    id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT);
+  } else {
+    id = H5Fopen(path.c_str(), mode == Mode::Read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+  }
+  m_handle = Handle(check(id, "open file '" + path + "'"));
+}
+
+void File::flush() { checkStatus(H5Fflush(m_handle.id(), H5F_SCOPE_GLOBAL), "flush '" + m_path + "'"); }
+void File::close() { m_handle = Handle(); }
+
+Handle group(hid_t loc, const std::string& path) {
+  if (path.empty() || path == ".") return Handle(H5Oopen(loc, ".", H5P_DEFAULT));
+  if (H5Lexists(loc, path.c_str(), H5P_DEFAULT) > 0 || exists(loc, path)) return openGroup(loc, path);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
+  H5Pset_create_intermediate_group(lcpl.id(), 1);
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_link_creation_order(gcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  return Handle(check(H5Gcreate2(loc, path.c_str(), lcpl.id(), gcpl.id(), H5P_DEFAULT), "create group '" + path + "'"));
+}
+
+Handle openGroup(hid_t loc, const std::string& path) {
+  return Handle(check(H5Gopen2(loc, path.c_str(), H5P_DEFAULT), "open group '" + path + "'"));
+}
+
+bool exists(hid_t loc, const std::string& path) {
+  // Check every prefix: H5Lexists fails on a path whose parent is missing.
+  std::size_t pos = 0;
+  while (true) {
+    pos = path.find('/', pos + 1);
+    const std::string prefix = path.substr(0, pos);
+    if (!prefix.empty() && H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+std::vector<std::string> members(hid_t loc, const std::string& path) {
+  Handle g = openGroup(loc, path);
+  H5G_info_t info;
+  checkStatus(H5Gget_info(g.id(), &info), "inspect group '" + path + "'");
+  // Creation order where it is tracked (our files), name order otherwise.
+  Handle gcpl(H5Gget_create_plist(g.id()));
+  unsigned flags = 0;
+  H5Pget_link_creation_order(gcpl.id(), &flags);
+  const H5_index_t index = (flags & H5P_CRT_ORDER_TRACKED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    const ssize_t n = H5Lget_name_by_idx(g.id(), ".", index, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    std::string name(static_cast<std::size_t>(n), '\0');
+    H5Lget_name_by_idx(g.id(), ".", index, H5_ITER_INC, k, name.data(), static_cast<std::size_t>(n) + 1, H5P_DEFAULT);
+    names.push_back(name);
+  }
+  return names;
+}
+
+void setAttribute(hid_t loc, const std::string& name, std::string_view value) {
+  Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.id(), value.empty() ? 1 : value.size());
+  H5Tset_cset(type.id(), H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR));
+  if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
+  Handle attr(check(H5Acreate2(loc, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name));
+  const std::string buffer = value.empty() ? std::string(1, '\0') : std::string(value);
+  checkStatus(H5Awrite(attr.id(), type.id(), buffer.data()), "write attribute " + name);
+}
+
+void setAttribute(hid_t loc, const std::string& name, double value) {
+  Handle space(H5Screate(H5S_SCALAR));
+  if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
+  Handle attr(check(H5Acreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name));
+  checkStatus(H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+}
+
+void setAttribute(hid_t loc, const std::string& name, std::int64_t value) {
+  Handle space(H5Screate(H5S_SCALAR));
+  if (H5Aexists(loc, name.c_str()) > 0) H5Adelete(loc, name.c_str());
+  Handle attr(check(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name));
+  checkStatus(H5Awrite(attr.id(), H5T_NATIVE_INT64, &value), "write attribute " + name);
+}
+
+bool hasAttribute(hid_t loc, const std::string& path, const std::string& name) {
+  if (path != "." && !exists(loc, path)) return false;
+  return H5Aexists_by_name(loc, path.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::string stringAttribute(hid_t loc, const std::string& path, const std::string& name) {
+  Handle attr(check(H5Aopen_by_name(loc, path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "open attribute " + name));
+  Handle type(H5Aget_type(attr.id()));
+  if (H5Tis_variable_str(type.id()) > 0) {
+    char* text = nullptr;
+    Handle mem(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mem.id(), H5T_VARIABLE);
+    checkStatus(H5Aread(attr.id(), mem.id(), &text), "read attribute " + name);
+    std::string out = text ? text : "";
+    H5free_memory(text);
+    return out;
+  }
+  std::string out(H5Tget_size(type.id()), '\0');
+  checkStatus(H5Aread(attr.id(), type.id(), out.data()), "read attribute " + name);
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+double numberAttribute(hid_t loc, const std::string& path, const std::string& name) {
+  Handle attr(check(H5Aopen_by_name(loc, path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "open attribute " + name));
+  double value = 0.0;
+  checkStatus(H5Aread(attr.id(), H5T_NATIVE_DOUBLE, &value), "read attribute " + name);
+  return value;
+}
+
+void writeArray(hid_t loc, const std::string& name, std::span<const double> data,
+                const std::vector<hsize_t>& dims, std::string_view units) {
+  if (product(dims) != data.size()) throw Error("HDF5: '" + name + "': data size does not match its dimensions");
+  writeTyped(loc, name, data.data(), H5T_IEEE_F64LE, dims, units);
+}
+
+void writeArray(hid_t loc, const std::string& name, std::span<const std::int64_t> data,
+                const std::vector<hsize_t>& dims, std::string_view units) {
+  if (product(dims) != data.size()) throw Error("HDF5: '" + name + "': data size does not match its dimensions");
+  writeTyped(loc, name, data.data(), H5T_STD_I64LE, dims, units);
+}
+
+Array readArray(hid_t loc, const std::string& path) {
+  Handle set(check(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), "open dataset '" + path + "'"));
+  Handle space(H5Dget_space(set.id()));
+  Array out;
+  out.dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space.id())));
+  H5Sget_simple_extent_dims(space.id(), out.dims.data(), nullptr);
+  out.data.resize(product(out.dims));
+  if (!out.data.empty()) {
+    checkStatus(H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data.data()), "read '" + path + "'");
+  }
+  return out;
+}
+
+Array readFrames(hid_t loc, const std::string& path, hsize_t first, hsize_t count) {
+  Handle set(check(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), "open dataset '" + path + "'"));
+  Handle space(H5Dget_space(set.id()));
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  if (rank == 0 || first + count > dims[0]) throw Error("HDF5: '" + path + "': frames out of range");
+  std::vector<hsize_t> start(dims.size(), 0), extent = dims;
+  start[0] = first;
+  extent[0] = count;
+  H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
+  Handle memory(H5Screate_simple(rank, extent.data(), nullptr));
+  Array out{std::vector<double>(product(extent)), extent};
+  if (!out.data.empty()) {
+    checkStatus(H5Dread(set.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, out.data.data()), "read '" + path + "'");
+  }
+  return out;
+}
+
+Appendable::Appendable(hid_t loc, const std::string& name, const std::vector<hsize_t>& frame_dims,
+                       std::string_view units)
+    : m_frame_dims(frame_dims), m_frame_size(product(frame_dims)) {
+  std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{1};
+  for (hsize_t d : frame_dims) { dims.push_back(d); max_dims.push_back(d); chunk.push_back(d); }
+  // Time series (scalar frames) are chunked by 1024 samples, fields frame by frame.
+  if (frame_dims.empty()) chunk[0] = 1024;
+  Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), "create dataspace"));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data());
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
+  H5Pset_create_intermediate_group(lcpl.id(), 1);
+  m_dataset = Handle(check(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.id(), lcpl.id(), dcpl.id(), H5P_DEFAULT),
+                           "create dataset '" + name + "'"));
+  setAttribute(m_dataset.id(), "units", units);
+}
+
+Appendable Appendable::open(hid_t loc, const std::string& name) {
+  Appendable a;
+  a.m_dataset = Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset '" + name + "'"));
+  Handle space(H5Dget_space(a.m_dataset.id()));
+  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space.id())));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  a.m_frames = dims[0];
+  a.m_frame_dims.assign(dims.begin() + 1, dims.end());
+  a.m_frame_size = product(a.m_frame_dims);
+  return a;
+}
+
+void Appendable::append(std::span<const double> frame) {
+  if (frame.size() != m_frame_size) throw Error("HDF5: appended frame has the wrong size");
+  std::vector<hsize_t> dims{m_frames + 1}, start{m_frames}, count{1};
+  for (hsize_t d : m_frame_dims) { dims.push_back(d); start.push_back(0); count.push_back(d); }
+  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "extend dataset");
+  Handle space(H5Dget_space(m_dataset.id()));
+  H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  Handle memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  checkStatus(H5Dwrite(m_dataset.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, frame.data()), "append frame");
+  ++m_frames;
+}
+
+void Appendable::truncate(hsize_t frames) {
+  if (frames >= m_frames) return;
+  std::vector<hsize_t> dims{frames};
+  for (hsize_t d : m_frame_dims) dims.push_back(d);
+  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "truncate dataset");
+  m_frames = frames;
+}
+
+}  // namespace riser::core::h5

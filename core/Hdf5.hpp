@@ -1,0 +1,110 @@
+#pragma once
+/// \file A thin RAII layer over the HDF5 C API: files, groups, arrays with a `units`
+/// attribute, appendable (unlimited first dimension) datasets, attributes, and readers.
+/// Used by the run output (writing) and by postproc/ (reading); nothing else touches HDF5.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace riser::core::h5 {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Owns one hid_t and closes it with the right H5*close.
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(hid_t id);
+  ~Handle();
+  Handle(Handle&& other) noexcept;
+  Handle& operator=(Handle&& other) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t id() const { return m_id; }
+  bool valid() const { return m_id >= 0; }
+
+ private:
+  hid_t m_id = -1;
+};
+
+enum class Mode { Create, Read, ReadWrite };
+
+class File {
+ public:
+  /// Create truncates; Read/ReadWrite open an existing file. Throws h5::Error.
+  File(const std::string& path, Mode mode);
+  hid_t id() const { return m_handle.id(); }
+  /// Writes all buffers to disk (called at every sample so a crash loses nothing earlier).
+  void flush();
+  void close();
+  const std::string& path() const { return m_path; }
+
+ private:
+  Handle m_handle;
+  std::string m_path;
+};
+
+/// Opens the group at `path` (slash-separated, relative to loc), creating it and its parents.
+Handle group(hid_t loc, const std::string& path);
+/// Opens an existing group.
+Handle openGroup(hid_t loc, const std::string& path);
+bool exists(hid_t loc, const std::string& path);
+/// Names of the members of a group, in creation order.
+std::vector<std::string> members(hid_t loc, const std::string& path);
+
+void setAttribute(hid_t loc, const std::string& name, std::string_view value);
+void setAttribute(hid_t loc, const std::string& name, double value);
+void setAttribute(hid_t loc, const std::string& name, std::int64_t value);
+/// Attribute of the object at `path` (relative to loc; "." for loc itself).
+std::string stringAttribute(hid_t loc, const std::string& path, const std::string& name);
+double numberAttribute(hid_t loc, const std::string& path, const std::string& name);
+bool hasAttribute(hid_t loc, const std::string& path, const std::string& name);
+
+/// Writes a fixed-size array of doubles with dimensions `dims` and a `units` attribute.
+void writeArray(hid_t loc, const std::string& name, std::span<const double> data,
+                const std::vector<hsize_t>& dims, std::string_view units);
+void writeArray(hid_t loc, const std::string& name, std::span<const std::int64_t> data,
+                const std::vector<hsize_t>& dims, std::string_view units);
+
+/// A whole dataset read as doubles, with its dimensions.
+struct Array {
+  std::vector<double> data;
+  std::vector<hsize_t> dims;
+  std::size_t size() const { return data.size(); }
+};
+Array readArray(hid_t loc, const std::string& path);
+/// Frames [first, first + count) of a dataset along its first dimension.
+Array readFrames(hid_t loc, const std::string& path, hsize_t first, hsize_t count);
+
+/// A dataset of doubles that grows along its first dimension, one frame at a time.
+/// A frame has `frame_dims` (empty for a scalar time series).
+class Appendable {
+ public:
+  Appendable() = default;
+  Appendable(hid_t loc, const std::string& name, const std::vector<hsize_t>& frame_dims,
+             std::string_view units);
+  /// Opens an existing appendable dataset (to continue a restarted run).
+  static Appendable open(hid_t loc, const std::string& name);
+  void append(std::span<const double> frame);
+  void append(double value) { append(std::span<const double>(&value, 1)); }
+  /// Drops frames beyond `frames` (restart from a checkpoint taken earlier).
+  void truncate(hsize_t frames);
+  hsize_t frames() const { return m_frames; }
+
+ private:
+  Handle m_dataset;
+  std::vector<hsize_t> m_frame_dims;
+  hsize_t m_frame_size = 1;
+  hsize_t m_frames = 0;
+};
+
+}  // namespace riser::core::h5

@@ -1,0 +1,1 @@
+# dsmc module: see README.md. Filled in by its issue.

@@ -1,0 +1,1 @@
+# gas module: see README.md. Filled in by its issue.

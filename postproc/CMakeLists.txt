@@ -1,0 +1,1 @@
+# postproc module: see README.md. Filled in by its issue.

@@ -1,0 +1,21 @@
+# riser_add_test(NAME SOURCES a.cpp b.cpp LIBS riser_gas [LABELS long] [TIMEOUT s])
+# Every test executable is discovered into CTest with its module's label; tests that
+# take long carry the extra label "long" (run by ./test.sh too, see README).
+function(riser_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main riser_warnings)
+  target_compile_definitions(${name} PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+                                             RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module core gas agglomeration dsmc postproc app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
