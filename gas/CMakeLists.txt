@@ -1,1 +1,7 @@
-# gas module: see README.md. Filled in by its issue.
+# gas: staggered-grid porosity-weighted SIMPLEC solver, subgrid models, pressure solvers.
+# Depends only on core (CONVENTIONS.md, pattern 15). See README.md.
+add_library(riser_gas
+  GasField.cpp
+)
+target_include_directories(riser_gas PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(riser_gas PUBLIC riser_core Eigen3::Eigen PkgConfig::FFTW3 PRIVATE riser_warnings)
