@@ -66,7 +66,7 @@ YAML::Node lookup(const YAML::Node& root, const std::string& path) {
     const YAML::Node& const_current = current;
     YAML::Node next = const_current[part];
     if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    current = next;
+    current.reset(next);  // rebind; operator= would assign into the document
   }
   return current;
 }
@@ -163,11 +163,11 @@ void Config::set(std::string_view assignment) {
     YAML::Node next = current[parts[i]];
     if (!next.IsDefined() || next.IsNull()) {
       current[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      next = current[parts[i]];
+      next.reset(current[parts[i]]);
     } else if (!next.IsMap()) {
-      throw ConfigError(fmt::format("--set {}: '{}' is not a section", path, join("", parts[i])));
+      throw ConfigError(fmt::format("--set {}: '{}' is not a section", path, parts[i]));
     }
-    current = next;
+    current.reset(next);  // rebind (operator= on YAML::Node assigns into the document)
   }
   current[parts.back()] = parsed;
   m_state->overridden.insert(path);

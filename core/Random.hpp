@@ -33,7 +33,8 @@ class RandomStream {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Integer uniform on [0, n), n > 0 (Lemire's multiply-shift; bias < n / 2^64).
   std::uint64_t below(std::uint64_t n) {
-    return static_cast<std::uint64_t>((static_cast<unsigned __int128>(bits()) * n) >> 64);
+    __extension__ using Wide = unsigned __int128;  // GCC/Clang extension, exact 64x64 -> 128
+    return static_cast<std::uint64_t>((static_cast<Wide>(bits()) * n) >> 64);
   }
   /// Standard normal deviate (Box–Muller; the second deviate is kept for the next call).
   double normal() {
