@@ -1,0 +1,23 @@
+#pragma once
+/// \file The one list of collision-outcome rules (one line per rule) and its factory, called
+/// by dsmc/ (and later the DEM path) once per run.
+
+#include <memory>
+
+#include "agglomeration/CohesionParams.hpp"
+#include "agglomeration/CollisionRule.hpp"
+#include "agglomeration/ParticleMaterial.hpp"
+#include "core/Registry.hpp"
+
+namespace riser::agglomeration {
+
+/// Registered rules; factories take the `agglomeration:` node, the cohesion parameters and
+/// the particle material.
+const core::Registry<CollisionRule, const CohesionParams&, const ParticleMaterial&>& collisionRules();
+
+/// Builds the rule named by `agglomeration_section.model` (default iwadate_horio, the seed
+/// 000 base case). An unknown name is a ConfigError listing the valid ones.
+std::unique_ptr<CollisionRule> makeCollisionRule(const core::Node& agglomeration_section,
+                                                 const CohesionParams& cohesion, const ParticleMaterial& material);
+
+}  // namespace riser::agglomeration

@@ -1,0 +1,7 @@
+riser_add_test(agglomeration_tests
+  SOURCES
+    test_collision_contract.cpp
+    test_inelastic_rebound.cpp
+  LIBS riser_agglomeration
+  LABELS agglomeration
+  TIMEOUT 120)
