@@ -1,1 +1,16 @@
-# postproc module: see README.md. Filled in by its issue.
+# postproc: reads the documented run output (docs/output-format.md) and only that
+# (CONVENTIONS.md, pattern 15): agglomerate statistics, profiles, velocity statistics,
+# kinetic-theory comparison, clusters, spectra, figures (plot.py).
+add_library(riser_postproc
+  Agglomerates.cpp
+  Analyses.cpp
+  PostOptions.cpp
+  PostOutput.cpp
+  RunFile.cpp
+  RunPost.cpp
+)
+target_link_libraries(riser_postproc
+  PUBLIC riser_core
+  PRIVATE PkgConfig::FFTW3 GSL::gsl riser_warnings)
+target_compile_definitions(riser_postproc PRIVATE
+  RISER_POSTPROC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot.py")

@@ -1,0 +1,178 @@
+#include "postproc/RunFile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "core/Config.hpp"
+
+namespace riser::postproc {
+namespace h5 = core::h5;
+
+namespace {
+
+constexpr std::array<const char*, FIELD_COUNT> FIELD_NAMES{
+    "solids_fraction",      "gas_velocity_x",       "gas_velocity_y",       "pressure",
+    "parcel_count",         "solids_velocity_x",    "solids_velocity_y",    "solids_velocity_z",
+    "solids_velocity_var_x", "solids_velocity_var_y", "solids_velocity_var_z", "granular_temperature",
+    "collisions",           "agglomerating_collisions", "parcel_steps"};
+
+constexpr std::array<const char*, 8> PARCEL_DATASETS{"x", "y", "u", "v", "w", "diameter", "id", "agglomerate"};
+
+/// Extent of a dataset (its dims), without reading it.
+std::vector<hsize_t> extent(hid_t loc, const std::string& path) {
+  h5::Handle set(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
+  if (!set.valid()) throw h5::Error("HDF5: cannot open dataset '" + path + "'");
+  h5::Handle space(H5Dget_space(set.id()));
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(0, H5Sget_simple_extent_ndims(space.id()))));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  return dims;
+}
+
+double attributeOr(hid_t loc, const std::string& path, const std::string& name, double def) {
+  return h5::hasAttribute(loc, path, name) ? h5::numberAttribute(loc, path, name) : def;
+}
+
+/// Δt_p from the resolved configuration text; NaN if it does not say.
+double timeStepFromConfig(hid_t file) {
+  if (!h5::hasAttribute(file, "config", "resolved")) return std::numeric_limits<double>::quiet_NaN();
+  try {
+    const core::Config config = core::Config::fromString(h5::stringAttribute(file, "config", "resolved"), "/config/resolved");
+    const core::Node particles = config.root().child("particles");
+    if (particles.has("time_step")) return particles.quantity("time_step", "s", core::Range::positive());
+  } catch (const std::exception&) {
+    // A resolved configuration we cannot read leaves Δt_p unknown; the collision analysis says so.
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+const char* fieldName(Field f) { return FIELD_NAMES[static_cast<std::size_t>(f)]; }
+
+std::string RunFile::locate(const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  for (const char* name : {"run.h5", "run.h5.partial"}) {
+    const fs::path p = fs::path(run_dir) / name;
+    if (fs::exists(p)) return p.string();
+  }
+  throw std::runtime_error("no run.h5 or run.h5.partial in '" + run_dir + "'");
+}
+
+RunFile::RunFile(const std::string& path) : m_path(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  // The writer keeps the file open while the run goes on; HDF5's lock would make us fail.
+  h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_file_locking(fapl.id(), false, true);
+  m_file = h5::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id()));
+  if (!m_file.valid()) throw h5::Error("HDF5: cannot open '" + path + "' for reading");
+  const hid_t f = m_file.id();
+  if (h5::hasAttribute(f, ".", "status")) m_status = h5::stringAttribute(f, ".", "status");
+  m_incomplete = path.ends_with(".partial") || m_status != "completed";
+  readGrid();
+  readParticles();
+  scanFields();
+  scanParcels();
+}
+
+void RunFile::readGrid() {
+  const hid_t f = m_file.id();
+  const auto nx = static_cast<int>(h5::numberAttribute(f, "grid", "nx"));
+  const auto ny = static_cast<int>(h5::numberAttribute(f, "grid", "ny"));
+  m_grid = core::Grid::uniform(nx, ny, h5::numberAttribute(f, "grid", "width"),
+                               h5::numberAttribute(f, "grid", "height"), h5::numberAttribute(f, "grid", "depth"));
+  m_x = h5::readArray(f, "grid/x").data;
+  m_y = h5::readArray(f, "grid/y").data;
+  if (m_x.size() != static_cast<std::size_t>(nx) || m_y.size() != static_cast<std::size_t>(ny)) {
+    throw h5::Error("'" + m_path + "': /grid/x or /grid/y does not match nx, ny");
+  }
+}
+
+void RunFile::readParticles() {
+  const hid_t f = m_file.id();
+  ParticleProperties& p = m_particles;
+  p.diameter = h5::numberAttribute(f, "particles", "diameter");
+  p.density = h5::numberAttribute(f, "particles", "density");
+  p.real_per_parcel = attributeOr(f, "particles", "real_per_parcel", 1.0);
+  p.restitution = attributeOr(f, "particles", "restitution", 1.0);
+  p.wall_restitution = attributeOr(f, "particles", "wall_restitution", 1.0);
+  p.time_step = attributeOr(f, "particles", "time_step", std::numeric_limits<double>::quiet_NaN());
+  if (std::isnan(p.time_step)) p.time_step = timeStepFromConfig(f);
+}
+
+void RunFile::scanFields() {
+  const hid_t f = m_file.id();
+  if (!h5::exists(f, "fields/time")) return;
+  std::vector<double> times = h5::readArray(f, "fields/time").data;
+  std::size_t complete = times.size();
+  const std::size_t cells = m_grid.cells();
+  for (std::size_t k = 0; k < FIELD_COUNT; ++k) {
+    const std::string path = std::string("fields/") + FIELD_NAMES[k];
+    m_has_field[k] = h5::exists(f, path);
+    if (!m_has_field[k]) continue;
+    const std::vector<hsize_t> dims = extent(f, path);
+    if (dims.size() != 3 || dims[1] * dims[2] != cells) throw h5::Error("'" + m_path + "': " + path + " is not [m, ny, nx]");
+    complete = std::min<std::size_t>(complete, dims[0]);
+  }
+  times.resize(complete);
+  m_field_times = std::move(times);
+}
+
+void RunFile::scanParcels() {
+  const hid_t f = m_file.id();
+  if (!h5::exists(f, "parcels/time")) return;
+  const std::vector<double> times = h5::readArray(f, "parcels/time").data;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::string group = "parcels/frame_" + std::to_string(k);
+    if (!h5::exists(f, group)) break;
+    // A snapshot is complete when every dataset is there with the same length.
+    bool complete = true;
+    hsize_t n = 0;
+    for (std::size_t d = 0; d < PARCEL_DATASETS.size() && complete; ++d) {
+      const std::string path = group + "/" + PARCEL_DATASETS[d];
+      if (!h5::exists(f, path)) { complete = false; break; }
+      const std::vector<hsize_t> dims = extent(f, path);
+      const hsize_t len = dims.empty() ? 0 : dims[0];
+      if (d == 0) n = len;
+      complete = len == n;
+    }
+    if (!complete) break;
+    m_parcel_times.push_back(times[k]);
+    m_parcel_groups.push_back(group);
+  }
+}
+
+std::vector<double> RunFile::readField(Field field, std::size_t first, std::size_t count) const {
+  if (!hasField(field)) throw h5::Error("'" + m_path + "': no /fields/" + fieldName(field));
+  if (first + count > m_field_times.size()) throw h5::Error("field frames out of range");
+  return h5::readFrames(m_file.id(), std::string("fields/") + fieldName(field), first, count).data;
+}
+
+ParcelFrame RunFile::readParcels(std::size_t k) const {
+  const std::string& g = m_parcel_groups.at(k);
+  const hid_t f = m_file.id();
+  ParcelFrame p;
+  p.time = m_parcel_times[k];
+  p.x = h5::readArray(f, g + "/x").data;
+  p.y = h5::readArray(f, g + "/y").data;
+  p.u = h5::readArray(f, g + "/u").data;
+  p.v = h5::readArray(f, g + "/v").data;
+  p.w = h5::readArray(f, g + "/w").data;
+  p.diameter = h5::readArray(f, g + "/diameter").data;
+  p.agglomerate = h5::readArray(f, g + "/agglomerate").data;
+  return p;
+}
+
+std::vector<double> RunFile::readSeries(const std::string& name) const {
+  const std::string path = "time_series/" + name;
+  if (!h5::exists(m_file.id(), path)) return {};
+  std::vector<double> out = h5::readArray(m_file.id(), path).data;
+  if (h5::exists(m_file.id(), "time_series/time")) {
+    out.resize(std::min<std::size_t>(out.size(), extent(m_file.id(), "time_series/time").at(0)));
+  }
+  return out;
+}
+
+}  // namespace riser::postproc

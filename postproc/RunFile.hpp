@@ -1,0 +1,112 @@
+#pragma once
+/// \file Read-only access to a run's `run.h5` (docs/output-format.md), the only input of
+/// postproc/. Works on a finished run and on `run.h5.partial` of a running or crashed run:
+/// the file is opened read-only with HDF5 file locking disabled, and only frames that are
+/// complete in every dataset are exposed.
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/Grid.hpp"
+#include "core/Hdf5.hpp"
+
+namespace riser::postproc {
+
+/// Cell fields of `/fields` (docs/output-format.md), addressed by name, never by number.
+enum class Field {
+  SolidsFraction,
+  GasVelocityX,
+  GasVelocityY,
+  Pressure,
+  ParcelCount,
+  SolidsVelocityX,
+  SolidsVelocityY,
+  SolidsVelocityZ,
+  SolidsVelocityVarX,
+  SolidsVelocityVarY,
+  SolidsVelocityVarZ,
+  GranularTemperature,
+  Collisions,
+  AgglomeratingCollisions,
+  ParcelSteps,
+};
+inline constexpr std::size_t FIELD_COUNT = 15;
+/// Dataset name below /fields, e.g. "solids_fraction".
+const char* fieldName(Field f);
+
+/// Particle properties from `/particles` attributes (SI).
+struct ParticleProperties {
+  double diameter = 0.0;         ///< m
+  double density = 0.0;          ///< kg/m³
+  double real_per_parcel = 1.0;  ///< real particles per parcel
+  double restitution = 1.0;
+  double wall_restitution = 1.0;
+  /// Particle time step Δt_p in s (from `/particles` attribute `time_step` if present,
+  /// else `particles.time_step` of the resolved configuration); NaN when unknown.
+  double time_step = 0.0;
+};
+
+/// One parcel snapshot (`/parcels/frame_<k>`), SoA.
+struct ParcelFrame {
+  double time = 0.0;
+  std::vector<double> x, y, u, v, w, diameter, agglomerate;
+  std::size_t size() const { return x.size(); }
+};
+
+class RunFile {
+ public:
+  /// RUN_DIR/run.h5 if it exists, else RUN_DIR/run.h5.partial; throws std::runtime_error if neither.
+  static std::string locate(const std::string& run_dir);
+
+  /// Opens the file read-only without file locking (the writer may still hold it).
+  explicit RunFile(const std::string& path);
+
+  const std::string& path() const { return m_path; }
+  const core::Grid& grid() const { return m_grid; }
+  const ParticleProperties& particles() const { return m_particles; }
+  /// Root attribute `status` ("running", "completed", ...; "unknown" if absent).
+  const std::string& status() const { return m_status; }
+  /// True when the file is a `.partial` or its status is not "completed".
+  bool incomplete() const { return m_incomplete; }
+
+  /// Cell-centre coordinates (m).
+  const std::vector<double>& x() const { return m_x; }
+  const std::vector<double>& y() const { return m_y; }
+
+  /// Times of the field frames that are complete in every field dataset.
+  const std::vector<double>& fieldTimes() const { return m_field_times; }
+  bool hasField(Field f) const { return m_has_field[static_cast<std::size_t>(f)]; }
+  /// Frames [first, first + count) of a field, [count, ny, nx] row-major.
+  std::vector<double> readField(Field f, std::size_t first, std::size_t count) const;
+
+  /// Times of the parcel snapshots that are complete.
+  const std::vector<double>& parcelTimes() const { return m_parcel_times; }
+  /// Snapshot k (0 <= k < parcelTimes().size()).
+  ParcelFrame readParcels(std::size_t k) const;
+
+  /// A `/time_series/<name>` dataset (complete samples only); empty if absent.
+  std::vector<double> readSeries(const std::string& name) const;
+
+ private:
+  void readGrid();
+  void readParticles();
+  void scanFields();
+  void scanParcels();
+
+  std::string m_path;
+  core::h5::Handle m_file;
+  core::Grid m_grid;
+  ParticleProperties m_particles;
+  std::string m_status = "unknown";
+  bool m_incomplete = false;
+  std::vector<double> m_x, m_y;
+  std::vector<double> m_field_times;
+  std::array<bool, FIELD_COUNT> m_has_field{};
+  std::vector<double> m_parcel_times;
+  std::vector<std::string> m_parcel_groups;
+};
+
+}  // namespace riser::postproc
