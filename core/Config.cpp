@@ -62,6 +62,13 @@ YAML::Node lookup(const YAML::Node& root, const std::string& path) {
   if (path.empty()) return root;
   YAML::Node current = root;
   for (const auto& part : split(path)) {
+    if (current.IsSequence() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t index = std::stoul(part);
+      if (index >= current.size()) return YAML::Node(YAML::NodeType::Undefined);
+      YAML::Node item = current[index];
+      current.reset(item);
+      continue;
+    }
     if (!current.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& const_current = current;
     YAML::Node next = const_current[part];
@@ -319,6 +326,20 @@ std::vector<std::string> Node::keys() const {
   return out;
 }
 
+std::vector<Node> Node::items(std::string_view key) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  std::vector<Node> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) fail(key, fmt::format("expected a list of sections, got {}", nodeKind(n)));
+  m_state->sections.insert(full);
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    if (!n[k].IsMap()) fail(key, fmt::format("item {} is {}, expected a section (map)", k, nodeKind(n[k])));
+    out.push_back(Node(m_state, full + "." + std::to_string(k)));
+  }
+  return out;
+}
+
 Node Node::child(std::string_view key) const {
   const YAML::Node n = lookup(m_state->doc, join(m_path, key));
   if (n.IsDefined() && !n.IsNull() && !n.IsMap()) {
@@ -465,6 +486,24 @@ std::vector<double> Node::quantities(std::string_view key, std::string_view unit
     return fmt::format("[{}]", fmt::join(parts, ", "));
   };
   m_state->record(full, {listText(v), std::string(unit), listText(def), range.describe(), std::string(doc)});
+  return v;
+}
+
+std::vector<std::string> Node::scalars(std::string_view key, std::string_view doc) const {
+  const std::string full = join(m_path, key);
+  const YAML::Node n = lookup(m_state->doc, full);
+  std::vector<std::string> v;
+  if (n.IsScalar()) {
+    v.push_back(n.Scalar());
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) {
+      if (!item.IsScalar()) fail(key, fmt::format("expected a list of values, got an item that is {}", nodeKind(item)));
+      v.push_back(item.Scalar());
+    }
+  } else if (n.IsDefined() && !n.IsNull()) {
+    fail(key, fmt::format("expected a value or a list of values, got {}", nodeKind(n)));
+  }
+  m_state->record(full, {fmt::format("[{}]", fmt::join(v, ", ")), "", "", "values", std::string(doc)});
   return v;
 }
 

@@ -110,6 +110,14 @@ class Node {
                                  const std::vector<double>& def, Range range = {},
                                  std::string_view doc = {}) const;
 
+  /// A list of scalars as written (or a single scalar, read as a list of one), unparsed:
+  /// for values that are passed on, such as the axes of a sweep.
+  std::vector<std::string> scalars(std::string_view key, std::string_view doc = {}) const;
+
+  /// The map items of a list of sections (`cases: [{a: 1}, {a: 2}]`), as nodes with the
+  /// paths "cases.0", "cases.1", ...; absent means none.
+  std::vector<Node> items(std::string_view key) const;
+
   /// A sub-section; absent means empty (all defaults). A non-map value is an error.
   Node child(std::string_view key) const;
   /// True when the key is present in the input.

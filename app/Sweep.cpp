@@ -1,0 +1,380 @@
+#include "app/Sweep.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "core/Config.hpp"
+#include "core/RunOutput.hpp"
+
+namespace riser::app {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// ---- the sweep file ------------------------------------------------------------------
+
+std::vector<double> rangeValues(double from, double to, int num, bool log) {
+  std::vector<double> v;
+  for (int k = 0; k < num; ++k) {
+    const double f = num == 1 ? 0.0 : static_cast<double>(k) / (num - 1);
+    v.push_back(log ? from * std::pow(to / from, f) : from + (to - from) * f);
+  }
+  return v;
+}
+
+std::string caseName(const std::vector<std::pair<std::string, std::string>>& overrides) {
+  std::string name;
+  for (const auto& [key, value] : overrides) {
+    if (!name.empty()) name += '_';
+    name += key.substr(key.rfind('.') + 1) + '=' + value;
+  }
+  for (char& c : name) {
+    if (c == '/' || c == ' ' || c == '\\' || c == ':' || c == '*' || c == '?') c = '-';
+  }
+  return name.empty() ? "case" : name;
+}
+
+namespace {
+
+// Values of one axis: a list, or {from, to, num, log}.
+std::vector<std::string> axisValues(const core::Node& axes, const std::string& key) {
+  if (!axes.isMap(key)) return axes.scalars(key, "values of this key, one case each");
+  const core::Node range = axes.child(key);
+  const double from = range.number("from", {}, "first value");
+  const double to = range.number("to", {}, "last value");
+  const long num = range.integer("num", core::Range::closed(1, 10000), "number of values");
+  const bool log = range.flag("log", false, "logarithmic spacing");
+  if (log && !(from > 0 && to > 0)) range.fail("from", "a logarithmic range needs positive ends");
+  std::vector<std::string> out;
+  for (double v : rangeValues(from, to, static_cast<int>(num), log)) out.push_back(fmt::format("{:.6g}", v));
+  return out;
+}
+
+std::vector<std::vector<std::pair<std::string, std::string>>> cartesian(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& axes) {
+  std::vector<std::vector<std::pair<std::string, std::string>>> out{{}};
+  for (const auto& [key, values] : axes) {
+    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    for (const auto& partial : out) {
+      for (const auto& v : values) {
+        auto c = partial;
+        c.emplace_back(key, v);
+        next.push_back(std::move(c));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+}  // namespace
+
+SweepSpec SweepSpec::load(const fs::path& file) {
+  auto cfg = core::Config::fromFile(file.string());
+  const core::Node root = cfg.root();
+  SweepSpec spec;
+  spec.file = fs::absolute(file);
+  const std::string base = root.text("base", "", "base configuration, relative to the sweep file");
+  if (base.empty()) root.fail("base", "required key is missing (the base configuration file)");
+  spec.base = fs::absolute(file).parent_path() / base;
+  if (!fs::exists(spec.base)) root.fail("base", "no such file: " + spec.base.string());
+  spec.output = fs::absolute(root.text("output", "runs/" + file.stem().string(), "directory of the sweep"));
+  spec.threads_per_case = static_cast<int>(root.integer("threads_per_case", 0L, core::Range::closed(0, 1024),
+                                                        "OpenMP threads of each case (0: cores / jobs)"));
+  const core::Node set = root.child("set");
+  for (const auto& key : set.keys()) {
+    const auto v = set.scalars(key, "override applied to every case");
+    if (v.size() != 1) set.fail(key, "expected one value");
+    spec.common.emplace_back(key, v.front());
+  }
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  const core::Node axes_node = root.child("axes");
+  for (const auto& key : axes_node.keys()) {
+    axes.emplace_back(key, axisValues(axes_node, key));
+    if (axes.back().second.empty()) axes_node.fail(key, "an axis needs at least one value");
+    spec.swept_keys.push_back(key);
+  }
+  std::vector<std::vector<std::pair<std::string, std::string>>> combos;
+  if (!axes.empty()) combos = cartesian(axes);
+  // Explicit cases: a list of maps key -> value, run besides the Cartesian product.
+  for (const core::Node& item : root.items("cases")) {
+    std::vector<std::pair<std::string, std::string>> combo;
+    for (const auto& key : item.keys()) {
+      const auto v = item.scalars(key, "value of this key in this case");
+      if (v.size() != 1) item.fail(key, "expected one value");
+      combo.emplace_back(key, v.front());
+      if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), key) == spec.swept_keys.end()) {
+        spec.swept_keys.push_back(key);
+      }
+    }
+    combos.push_back(std::move(combo));
+  }
+  const long replicates = root.integer("replicates", 1L, core::Range::closed(1, 1000), "replicates with seeds seed + k");
+  const long seed = root.integer("seed", 1L, core::Range::closed(0, 9.0e15), "seed of the first replicate");
+  if (combos.empty()) combos.push_back({});  // no axes and no cases: the base case alone
+  for (const auto& combo : combos) {
+    for (long k = 0; k < replicates; ++k) {
+      SweepCase c;
+      c.overrides = combo;
+      if (replicates > 1) c.overrides.emplace_back("run.seed", std::to_string(seed + k));
+      c.name = caseName(c.overrides);
+      spec.cases.push_back(std::move(c));
+    }
+  }
+  if (replicates > 1) spec.swept_keys.push_back("run.seed");
+  cfg.checkAllKeysUsed();
+  return spec;
+}
+
+// ---- the manifest --------------------------------------------------------------------
+
+namespace {
+
+std::string nowIso() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+
+/// Serialises read-modify-write cycles of the manifest across processes (Slurm tasks).
+class ManifestLock {
+ public:
+  explicit ManifestLock(const fs::path& dir) {
+    m_fd = ::open((dir / "manifest.lock").c_str(), O_CREAT | O_RDWR, 0644);
+    if (m_fd >= 0) ::flock(m_fd, LOCK_EX);
+  }
+  ~ManifestLock() {
+    if (m_fd >= 0) ::close(m_fd);
+  }
+
+ private:
+  int m_fd = -1;
+};
+
+json readManifest(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) return json::object();
+  return json::parse(in);
+}
+
+void writeManifest(const fs::path& dir, const json& manifest) {
+  core::writeFileAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
+}
+
+/// The manifest entry of every case, created as pending where missing.
+json initialManifest(const SweepSpec& spec, json manifest) {
+  manifest["sweep"] = spec.file.string();
+  manifest["base"] = spec.base.string();
+  json& cases = manifest["cases"];
+  if (!cases.is_object()) cases = json::object();
+  for (const auto& c : spec.cases) {
+    if (cases.contains(c.name)) continue;
+    json entry;
+    entry["dir"] = (spec.output / c.name).string();
+    entry["state"] = "pending";
+    entry["overrides"] = json::object();
+    for (const auto& [k, v] : c.overrides) entry["overrides"][k] = v;
+    cases[c.name] = entry;
+  }
+  return manifest;
+}
+
+void updateCase(const SweepSpec& spec, const std::string& name, const json& fields) {
+  ManifestLock lock(spec.output);
+  json manifest = readManifest(spec.output);
+  for (auto it = fields.begin(); it != fields.end(); ++it) manifest["cases"][name][it.key()] = it.value();
+  writeManifest(spec.output, manifest);
+}
+
+/// The last non-empty line of a case's stderr, the error to record when it fails.
+std::string lastErrorLine(const fs::path& dir) {
+  std::ifstream in(dir / "stderr.log");
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::vector<std::string> caseArguments(const SweepSpec& spec, const SweepCase& c, const std::string& riser,
+                                       int threads, bool restart) {
+  const fs::path dir = spec.output / c.name;
+  std::vector<std::string> args{riser, "run", spec.base.string()};
+  if (restart) {
+    args.insert(args.end(), {"--restart", dir.string()});
+  } else {
+    args.insert(args.end(), {"--out", dir.string(), "--overwrite"});
+  }
+  for (const auto& [k, v] : spec.common) args.insert(args.end(), {"--set", k + "=" + v});
+  for (const auto& [k, v] : c.overrides) args.insert(args.end(), {"--set", k + "=" + v});
+  args.insert(args.end(), {"--threads", std::to_string(threads)});
+  return args;
+}
+
+/// Starts one case as a child process (stdout/stderr to the case directory); it is
+/// terminated if the sweep itself dies, so a killed sweep leaves no orphans.
+pid_t startCase(const fs::path& dir, const std::vector<std::string>& args) {
+  fs::create_directories(dir);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(1);
+  const int out = ::open((dir / "stdout.log").c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+  const int err = ::open((dir / "stderr.log").c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+  ::dup2(out, STDOUT_FILENO);
+  ::dup2(err, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(argv[0], argv.data());
+  ::_exit(127);
+}
+
+bool caseCompleted(const fs::path& dir) { return fs::exists(dir / "run.h5") && fs::exists(dir / "summary.json"); }
+
+int defaultThreads(const SweepSpec& spec, int jobs) {
+  if (spec.threads_per_case > 0) return spec.threads_per_case;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, jobs));
+}
+
+}  // namespace
+
+// ---- running -------------------------------------------------------------------------
+
+int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
+  fs::create_directories(spec.output);
+  {
+    ManifestLock lock(spec.output);
+    json previous = options.resume ? readManifest(spec.output) : json::object();
+    writeManifest(spec.output, initialManifest(spec, previous));
+  }
+  const int threads = defaultThreads(spec, options.jobs);
+  const json manifest = readManifest(spec.output);
+  std::vector<const SweepCase*> todo;
+  for (const auto& c : spec.cases) {
+    const bool done = manifest["cases"][c.name]["state"] == "done" && caseCompleted(spec.output / c.name);
+    if (!(options.resume && done)) todo.push_back(&c);
+  }
+  std::map<pid_t, std::pair<const SweepCase*, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0, finished = 0;
+  int failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto progress = [&] {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = finished ? wall / finished * (todo.size() - finished) : 0.0;
+    std::fprintf(stdout, "sweep: %zu/%zu done, %zu running, %d failed, wall %.0f s, ETA %.0f s\n", finished,
+                 todo.size(), running.size(), failed, wall, eta);
+    std::fflush(stdout);
+  };
+  std::fprintf(stdout, "sweep: %zu cases (%zu to run), %d at a time, %d threads each, in %s\n", spec.cases.size(),
+               todo.size(), options.jobs, threads, spec.output.c_str());
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
+      const SweepCase& c = *todo[next++];
+      const fs::path dir = spec.output / c.name;
+      const bool restart = options.resume && fs::exists(dir / "checkpoint.h5");
+      const pid_t pid = startCase(dir, caseArguments(spec, c, options.riser, threads, restart));
+      updateCase(spec, c.name, {{"state", "running"}, {"started", nowIso()}, {"pid", pid}, {"restarted", restart}});
+      running[pid] = {&c, std::chrono::steady_clock::now()};
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const auto [c, t0] = it->second;
+    running.erase(it);
+    ++finished;
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    json fields{{"exit_code", code}, {"finished", nowIso()}, {"wall_time_s", wall}};
+    if (code == 0) {
+      fields["state"] = "done";
+      fields["error"] = "";
+    } else {
+      ++failed;
+      fields["state"] = "failed";
+      fields["error"] = lastErrorLine(spec.output / c->name);
+    }
+    updateCase(spec, c->name, fields);
+    progress();
+  }
+  writeSweepTable(spec);
+  return failed;
+}
+
+int runSweepCase(const SweepSpec& spec, std::size_t index, const std::string& riser, int threads) {
+  if (index >= spec.cases.size()) throw std::runtime_error(fmt::format("case index {} out of range", index));
+  fs::create_directories(spec.output);
+  {
+    ManifestLock lock(spec.output);
+    writeManifest(spec.output, initialManifest(spec, readManifest(spec.output)));
+  }
+  const SweepCase& c = spec.cases[index];
+  const fs::path dir = spec.output / c.name;
+  if (readManifest(spec.output)["cases"][c.name]["state"] == "done" && caseCompleted(dir)) return 0;
+  const bool restart = fs::exists(dir / "checkpoint.h5");
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = startCase(dir, caseArguments(spec, c, riser, threads > 0 ? threads : defaultThreads(spec, 1), restart));
+  updateCase(spec, c.name, {{"state", "running"}, {"started", nowIso()}, {"pid", pid}, {"restarted", restart}});
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  updateCase(spec, c.name, {{"state", code == 0 ? "done" : "failed"}, {"exit_code", code}, {"finished", nowIso()},
+                            {"wall_time_s", wall}, {"error", code == 0 ? "" : lastErrorLine(dir)}});
+  return code;
+}
+
+void printSweepPlan(const SweepSpec& spec) {
+  std::printf("sweep %s: base %s, %zu cases, output %s\n", spec.file.c_str(), spec.base.c_str(), spec.cases.size(),
+              spec.output.c_str());
+  for (std::size_t k = 0; k < spec.cases.size(); ++k) {
+    const auto& c = spec.cases[k];
+    std::string sets;
+    for (const auto& [key, v] : c.overrides) sets += " --set " + key + "=" + v;
+    std::printf("  [%zu] %s -> %s%s\n", k, c.name.c_str(), (spec.output / c.name).c_str(), sets.c_str());
+  }
+}
+
+void writeSlurmScript(const SweepSpec& spec, const fs::path& script, const std::string& riser) {
+  const std::string text = fmt::format(
+      "#!/bin/bash\n"
+      "# Slurm job array for the sweep {0}: one case per array task.\n"
+      "# Submit with: sbatch {1}\n"
+      "# Each task runs `riser sweep {0} --case $SLURM_ARRAY_TASK_ID`, which uses the same case\n"
+      "# directories and manifest as a local run, so `riser sweep {0} --resume` works afterwards.\n"
+      "#SBATCH --job-name=riser-sweep\n"
+      "#SBATCH --array=0-{2}\n"
+      "#SBATCH --cpus-per-task={3}\n"
+      "#SBATCH --output={4}/slurm-%A_%a.out\n"
+      "#SBATCH --time=24:00:00\n"
+      "set -euo pipefail\n"
+      "export OMP_NUM_THREADS=${{SLURM_CPUS_PER_TASK:-1}}\n"
+      "exec \"{5}\" sweep \"{0}\" --case \"$SLURM_ARRAY_TASK_ID\" --threads \"$OMP_NUM_THREADS\"\n",
+      spec.file.string(), script.string(), spec.cases.size() - 1, std::max(1, spec.threads_per_case),
+      spec.output.string(), riser);
+  fs::create_directories(fs::absolute(script).parent_path());
+  core::writeFileAtomically(script, text);
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
+}
+
+}  // namespace riser::app
