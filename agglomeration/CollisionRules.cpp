@@ -1,11 +1,15 @@
 #include "agglomeration/CollisionRules.hpp"
 
+#include "agglomeration/EnergyCriterion.hpp"
 #include "agglomeration/InelasticRebound.hpp"
+#include "agglomeration/IwadateHorio.hpp"
 
 namespace riser::agglomeration {
 
 const core::Registry<CollisionRule, const CohesionParams&, const ParticleMaterial&>& collisionRules() {
   static const core::Registry<CollisionRule, const CohesionParams&, const ParticleMaterial&> registry{
+      {"iwadate_horio", &IwadateHorio::make},
+      {"energy", &EnergyCriterion::make},
       {"none", &InelasticRebound::make},
   };
   return registry;
@@ -13,7 +17,7 @@ const core::Registry<CollisionRule, const CohesionParams&, const ParticleMateria
 
 std::unique_ptr<CollisionRule> makeCollisionRule(const core::Node& section, const CohesionParams& cohesion,
                                                  const ParticleMaterial& material) {
-  return collisionRules().create(section, "model", "none", cohesion, material);
+  return collisionRules().create(section, "model", "iwadate_horio", cohesion, material);
 }
 
 }  // namespace riser::agglomeration

@@ -5,7 +5,11 @@
 
 #include <stdexcept>
 
+#include "agglomeration/CapillaryBridge.hpp"
+#include "agglomeration/Jkr.hpp"
 #include "agglomeration/NoCohesion.hpp"
+#include "agglomeration/RoughVanDerWaals.hpp"
+#include "agglomeration/SquareForce.hpp"
 #include "agglomeration/VanDerWaals.hpp"
 
 namespace riser::agglomeration {
@@ -13,6 +17,10 @@ namespace riser::agglomeration {
 const core::Registry<CohesionForceLaw, double>& forceLaws() {
   static const core::Registry<CohesionForceLaw, double> registry{
       {"van_der_waals", &VanDerWaals::make},
+      {"rough_van_der_waals", &RoughVanDerWaals::make},
+      {"square_force", &SquareForce::make},
+      {"capillary", &CapillaryBridge::make},
+      {"jkr", &Jkr::make},
       {"none", &NoCohesion::make},
   };
   return registry;

@@ -40,3 +40,12 @@ inline void stickTogether(CollisionPair& pair, Sticking mode) {
 }
 
 }  // namespace riser::agglomeration
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::agglomeration {
+/// Reads `sticking: full | normal` (default full, seed 000 Eq. 16) from a rule's section.
+Sticking readSticking(const core::Node& section);
+}  // namespace riser::agglomeration

@@ -3,6 +3,7 @@
 // receding pairs are left untouched. Rules are built from YAML exactly as dsmc/ builds them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "agglomeration/CollisionRules.hpp"
@@ -16,10 +17,12 @@ namespace {
 double kinetic(const CollisionPair& p) { return 0.5 * (p.m_i * p.v_i.squaredNorm() + p.m_j * p.v_j.squaredNorm()); }
 Eigen::Vector3d momentum(const CollisionPair& p) { return p.m_i * p.v_i + p.m_j * p.v_j; }
 
-// Velocities ~ 0.05 m/s straddle the Table 1 critical velocity (0.052 m/s), so every rule
-// takes both of its branches in the sample (checked below).
+// Velocity scales log-uniform in [0.01, 1] m/s straddle both critical velocities at the Table 1
+// values (0.052 m/s for Eq. 14, 0.30 m/s for Eq. 2 with the vdW law), so every rule takes both
+// of its branches in the sample (checked below).
 CollisionPair randomPair(std::mt19937_64& gen, const ParticleMaterial& mat) {
-  std::normal_distribution<double> n(0.0, 0.05);
+  std::uniform_real_distribution<double> log_scale(std::log(0.01), std::log(1.0));
+  std::normal_distribution<double> n(0.0, std::exp(log_scale(gen)));
   std::uniform_real_distribution<double> u(0.5, 2.0);
   CollisionPair p;
   p.v_i = {n(gen), n(gen), n(gen)};
