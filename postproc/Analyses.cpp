@@ -6,6 +6,11 @@
 
 #include "postproc/Agglomerates.hpp"
 #include "postproc/Analysis.hpp"
+#include "postproc/Clusters.hpp"
+#include "postproc/CollisionFrequency.hpp"
+#include "postproc/Profiles.hpp"
+#include "postproc/Spectra.hpp"
+#include "postproc/VelocityStatistics.hpp"
 
 namespace riser::postproc {
 namespace {
@@ -19,7 +24,12 @@ Factory make() {
 
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> list{
+      {"profiles", make<ProfileAnalysis>()},
       {"agglomerates", make<AgglomerateAnalysis>()},
+      {"velocity", make<VelocityStatistics>()},
+      {"collisions", make<CollisionFrequency>()},
+      {"clusters", make<ClusterAnalysis>()},
+      {"spectra", make<SpectrumAnalysis>()},
   };
   return list;
 }

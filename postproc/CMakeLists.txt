@@ -4,10 +4,16 @@
 add_library(riser_postproc
   Agglomerates.cpp
   Analyses.cpp
+  Clusters.cpp
+  CollisionFrequency.cpp
   PostOptions.cpp
   PostOutput.cpp
+  Profiles.cpp
   RunFile.cpp
   RunPost.cpp
+  Spectra.cpp
+  Statistics.cpp
+  VelocityStatistics.cpp
 )
 target_link_libraries(riser_postproc
   PUBLIC riser_core
