@@ -2,6 +2,8 @@ riser_add_test(agglomeration_tests
   SOURCES
     test_collision_contract.cpp
     test_energy_criterion.cpp
+    test_force_laws.cpp
+    test_hamaker.cpp
     test_inelastic_rebound.cpp
     test_iwadate_horio.cpp
   LIBS riser_agglomeration
