@@ -1,0 +1,203 @@
+#include "dsmc/CollisionOperator.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/Config.hpp"
+#include "core/Constants.hpp"
+
+namespace riser::dsmc {
+
+// --- parameters ---------------------------------------------------------------------
+
+CollisionParams CollisionParams::fromYaml(const core::Node& node) {
+  CollisionParams p;
+  const auto sub = node.numbers("subcells", {2.0, 2.0}, core::Range::closed(1, 64),
+                                "DSMC sub-cells per gas cell [across, along]; partners are sampled within a sub-cell");
+  if (sub.size() != 2 || sub[0] != std::floor(sub[0]) || sub[1] != std::floor(sub[1]))
+    node.fail("subcells", "expected two integers [sx, sy]");
+  p.subcells_x = static_cast<int>(sub[0]);
+  p.subcells_y = static_cast<int>(sub[1]);
+  p.enskog = node.flag("enskog", false, "multiply the collision rate by the Carnahan-Starling g0 of the gas cell");
+  p.warn_probability = node.number("warn_probability", 0.1, core::Range::positive(),
+                                   "warn when a parcel's collision probability in one step exceeds this");
+  p.warn_candidates = node.number("warn_candidates", 0.5, core::Range::positive(),
+                                  "warn when NTC candidates per parcel in one step exceed this");
+  return p;
+}
+
+void CollisionCounters::resize(std::size_t cells) {
+  collisions.assign(cells, 0);
+  agglomerating.assign(cells, 0);
+  parcel_steps.assign(cells, 0);
+}
+
+void CollisionCounters::reset() {
+  std::fill(collisions.begin(), collisions.end(), 0);
+  std::fill(agglomerating.begin(), agglomerating.end(), 0);
+  std::fill(parcel_steps.begin(), parcel_steps.end(), 0);
+}
+
+// Carnahan & Starling (1969), the contact value used with seed 000 Eq. (19).
+double carnahanStarling(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi)); }
+
+// --- one sub-cell ---------------------------------------------------------------------
+
+SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
+                                 const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
+                                 std::uint64_t bin)
+    : m_u(parcels.u().data() + begin),
+      m_v(parcels.v().data() + begin),
+      m_w(parcels.w().data() + begin),
+      m_d(parcels.diameter().data() + begin),
+      m_rho(parcels.density().data() + begin),
+      m_weight(parcels.weight().data() + begin),
+      m_count(count),
+      m_kernel_per_weight(kernel_per_weight),
+      m_rule(rule),
+      m_pairs(seed, core::Stream::CollisionPairs, step, bin),
+      m_acceptance(seed, core::Stream::CollisionAcceptance, step, bin),
+      m_geometry(seed, core::Stream::CollisionGeometry, step, bin) {
+  for (std::size_t k = 0; k < m_count; ++k) m_max_weight = std::max(m_max_weight, m_weight[k]);
+}
+
+double SubcellCollider::relativeSpeed(std::size_t a, std::size_t b) const {
+  const double gu = m_u[a] - m_u[b], gv = m_v[a] - m_v[b], gw = m_w[a] - m_w[b];
+  return std::sqrt(gu * gu + gv * gv + gw * gw);
+}
+
+double SubcellCollider::maxRelativeSpeed() const {
+  double mu = 0.0, mv = 0.0, mw = 0.0;
+  for (std::size_t k = 0; k < m_count; ++k) {
+    mu += m_u[k];
+    mv += m_v[k];
+    mw += m_w[k];
+  }
+  const double inv = 1.0 / static_cast<double>(m_count);
+  mu *= inv;
+  mv *= inv;
+  mw *= inv;
+  double c2 = 0.0;
+  for (std::size_t k = 0; k < m_count; ++k) {
+    const double du = m_u[k] - mu, dv = m_v[k] - mv, dw = m_w[k] - mw;
+    c2 = std::max(c2, du * du + dv * dv + dw * dw);
+  }
+  // |v_a - v_b| <= |v_a - m| + |v_b - m| <= 2 max|v_k - m|; the 1e-12 guards round-off.
+  return 2.0 * std::sqrt(c2) * (1.0 + 1e-12);
+}
+
+double SubcellCollider::crossSection(std::size_t a, std::size_t b) const {
+  const double r = 0.5 * (m_d[a] + m_d[b]);
+  return core::PI * r * r;
+}
+
+double SubcellCollider::maxCrossSection() const {
+  const double d = *std::max_element(m_d, m_d + m_count);
+  return core::PI * d * d;
+}
+
+double SubcellCollider::kernel(std::size_t a, std::size_t b) const {
+  return 0.5 * (m_weight[a] + m_weight[b]) * m_kernel_per_weight;
+}
+
+void SubcellCollider::collide(std::size_t a, std::size_t b) {
+  const Eigen::Vector3d va(m_u[a], m_v[a], m_w[a]), vb(m_u[b], m_v[b], m_w[b]);
+  const Eigen::Vector3d g = va - vb;
+  const double g_norm = g.norm();
+  if (g_norm <= 0.0) return;
+  const Eigen::Vector3d g_hat = g / g_norm;
+  // Orthonormal pair (e1, e2) across g.
+  const Eigen::Vector3d helper = std::abs(g_hat.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e1 = g_hat.cross(helper).normalized();
+  const Eigen::Vector3d e2 = g_hat.cross(e1);
+  // Impact parameter uniform on the disc of radius (d_a + d_b)/2 seen along g: b^2/R^2 is
+  // uniform, sin(chi) = b/R, so the contact normal has density ~ cos(chi) = n.g_hat on the
+  // hemisphere facing g (hard-sphere collision kernel), not isotropic.
+  const double b2 = m_geometry.uniform();
+  const double phi = 2.0 * core::PI * m_geometry.uniform();
+  const double sin_chi = std::sqrt(b2), cos_chi = std::sqrt(1.0 - b2);
+  const Eigen::Vector3d normal = cos_chi * g_hat + sin_chi * (std::cos(phi) * e1 + std::sin(phi) * e2);
+
+  agglomeration::CollisionPair pair;
+  pair.v_i = va;
+  pair.v_j = vb;
+  pair.normal = normal;  // from a towards b: (v_a - v_b).n = |g| cos(chi) > 0
+  pair.d_i = m_d[a];
+  pair.d_j = m_d[b];
+  pair.m_i = m_rho[a] * core::PI * m_d[a] * m_d[a] * m_d[a] / 6.0;
+  pair.m_j = m_rho[b] * core::PI * m_d[b] * m_d[b] * m_d[b] / 6.0;
+  const auto outcome = m_rule.collide(pair);
+  m_u[a] = pair.v_i.x();
+  m_v[a] = pair.v_i.y();
+  m_w[a] = pair.v_i.z();
+  m_u[b] = pair.v_j.x();
+  m_v[b] = pair.v_j.y();
+  m_w[b] = pair.v_j.z();
+  ++m_collisions;
+  if (outcome == agglomeration::Outcome::Agglomerate) ++m_agglomerating;
+}
+
+// --- the loop -------------------------------------------------------------------------
+
+CollisionOperator::CollisionOperator(const core::Grid& grid, const CollisionParams& params,
+                                     std::unique_ptr<CollisionScheme> scheme, const agglomeration::CollisionRule& rule)
+    : m_grid(&grid), m_params(params), m_scheme(std::move(scheme)), m_rule(rule) {
+  m_counters.resize(grid.cells());
+}
+
+void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step) {
+  const Binning bins = binning();
+  const std::size_t n_cells = m_grid->cells();
+  const std::size_t n_sub = static_cast<std::size_t>(bins.subcellsPerCell());
+  const double v_sub = bins.subcellVolume(), v_cell = m_grid->cellVolume();
+  double max_load = 0.0;
+  std::uint64_t step_collisions = 0, step_agglomerating = 0;
+  const auto* weight = parcels.weight().data();
+  const auto* diameter = parcels.diameter().data();
+  // Reads/writes the velocities of each cell's own parcels only; counters of cell c are
+  // written by the thread that owns c. No allocation.
+#pragma omp parallel for schedule(dynamic, 8) reduction(max : max_load) reduction(+ : step_collisions, step_agglomerating)
+  for (std::size_t c = 0; c < n_cells; ++c) {
+    const std::size_t begin = parcels.cellStart(c), count = parcels.cellCount(c);
+    m_counters.parcel_steps[c] += count;
+    if (count < 2) continue;
+    double g0 = 1.0;
+    if (m_params.enskog) {
+      double solids = 0.0;  // real solid volume in the cell
+      for (std::size_t k = begin; k < begin + count; ++k)
+        solids += weight[k] * core::PI * diameter[k] * diameter[k] * diameter[k] / 6.0;
+      g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
+    }
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      const std::size_t bin = c * n_sub + s;
+      const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
+      if (n < 2) continue;
+      SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin);
+      m_scheme->collideSubcell(sub);
+      m_counters.collisions[c] += sub.m_collisions;
+      m_counters.agglomerating[c] += sub.m_agglomerating;
+      step_collisions += sub.m_collisions;
+      step_agglomerating += sub.m_agglomerating;
+      max_load = std::max(max_load, sub.m_max_load);
+    }
+  }
+  m_counters.total_collisions += step_collisions;
+  m_counters.total_agglomerating += step_agglomerating;
+  m_last_max_load = max_load;
+  warnIfOverloaded(max_load, step);
+}
+
+void CollisionOperator::warnIfOverloaded(double max_load, std::uint64_t step) {
+  const bool ntc = m_scheme->name() == "ntc";
+  const double limit = ntc ? m_params.warn_candidates : m_params.warn_probability;
+  if (max_load <= limit) return;
+  // First time, then every 1000th offending step: a warning per step would drown the log.
+  if (m_warned_steps++ % 1000 == 0)
+    spdlog::warn("DSMC step {}: {} reached {:.3g} > {:.3g}; reduce particles.time_step or refine sub-cells "
+                 "({} offending steps so far)",
+                 step, m_scheme->loadName(), max_load, limit, m_warned_steps);
+}
+
+}  // namespace riser::dsmc

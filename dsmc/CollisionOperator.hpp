@@ -1,0 +1,84 @@
+#pragma once
+/// \file The DSMC collision loop, written once (CONVENTIONS.md, pattern 3): for every gas
+/// cell and each of its sub-cells, a CollisionScheme picks the colliding pairs, the
+/// framework samples the impact geometry, asks the agglomeration::CollisionRule for the
+/// outcome, and counts events per gas cell.
+///
+/// Threads share the cells (OpenMP); every sub-cell draws from its own counter-based
+/// streams keyed by (seed, stream, step, bin), so the result is bit-identical for any
+/// number of threads.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "agglomeration/CollisionRule.hpp"
+#include "core/Grid.hpp"
+#include "dsmc/CollisionScheme.hpp"
+#include "dsmc/Parcels.hpp"
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::dsmc {
+
+/// The `collision:` section.
+struct CollisionParams {
+  int subcells_x = 2;              ///< sub-cells across a gas cell
+  int subcells_y = 2;              ///< sub-cells along a gas cell
+  bool enskog = false;             ///< Carnahan-Starling g0 in the collision rate
+  double warn_probability = 0.1;   ///< warn when a scheme's per-parcel load exceeds this
+  double warn_candidates = 0.5;    ///< ... or the NTC candidates per parcel exceed this
+
+  /// Reads subcells: [sx, sy], enskog, warn_probability, warn_candidates.
+  static CollisionParams fromYaml(const core::Node& collision_section);
+};
+
+/// Per gas cell event counters, accumulated until reset (docs/output-format.md).
+struct CollisionCounters {
+  std::vector<std::uint64_t> collisions;      ///< simulated pair events per cell
+  std::vector<std::uint64_t> agglomerating;   ///< of which the rule said Agglomerate
+  std::vector<std::uint64_t> parcel_steps;    ///< sum over steps of the parcels in the cell
+  std::uint64_t total_collisions = 0;         ///< since construction (never reset)
+  std::uint64_t total_agglomerating = 0;
+  void resize(std::size_t cells);
+  void reset();  ///< zeroes the per-cell arrays (after an output frame)
+};
+
+/// Carnahan-Starling radial distribution at contact, g0 = (1 - phi/2) / (1 - phi)^3.
+double carnahanStarling(double solids_fraction);
+
+class CollisionOperator {
+ public:
+  /// `rule` must outlive the operator.
+  CollisionOperator(const core::Grid& grid, const CollisionParams& params, std::unique_ptr<CollisionScheme> scheme,
+                    const agglomeration::CollisionRule& rule);
+
+  /// The binning the parcels must be sorted with before collide().
+  Binning binning() const { return {m_grid, m_params.subcells_x, m_params.subcells_y}; }
+  /// One DSMC step of length dt over all sub-cells. `parcels` must be sorted with
+  /// binning(). `step` is the global particle-step index (part of the random key).
+  void collide(Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step);
+
+  const CollisionCounters& counters() const { return m_counters; }
+  void resetCounters() { m_counters.reset(); }
+  /// Largest load (per-parcel probability or NTC candidates per parcel) of the last step.
+  double lastMaxLoad() const { return m_last_max_load; }
+  /// Steps in which the load exceeded its warning threshold.
+  std::uint64_t warnedSteps() const { return m_warned_steps; }
+  const CollisionScheme& scheme() const { return *m_scheme; }
+  const CollisionParams& params() const { return m_params; }
+
+ private:
+  void warnIfOverloaded(double max_load, std::uint64_t step);
+  const core::Grid* m_grid;
+  CollisionParams m_params;
+  std::unique_ptr<CollisionScheme> m_scheme;
+  const agglomeration::CollisionRule& m_rule;
+  CollisionCounters m_counters;
+  double m_last_max_load = 0.0;
+  std::uint64_t m_warned_steps = 0;
+};
+
+}  // namespace riser::dsmc

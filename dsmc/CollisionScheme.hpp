@@ -1,0 +1,87 @@
+#pragma once
+/// \file A DSMC collision scheme decides which parcel pairs of one sub-cell collide in a
+/// step; the framework (CollisionOperator) owns the loop over sub-cells, the impact
+/// geometry, the outcome rule and the counting (CONVENTIONS.md, pattern 3).
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "agglomeration/CollisionRule.hpp"
+#include "core/Random.hpp"
+
+namespace riser::dsmc {
+
+class Parcels;
+
+/// The framework's view of one sub-cell during one step, handed to a scheme. Indices a, b
+/// are local to the sub-cell, 0 <= a < size(). Not thread-shared: one per sub-cell visit.
+class SubcellCollider {
+ public:
+  /// Parcels in this sub-cell.
+  std::size_t size() const { return m_count; }
+  /// |v_a - v_b| (3 components), m/s.
+  double relativeSpeed(std::size_t a, std::size_t b) const;
+  /// An upper bound of |v_a - v_b| over all pairs: 2 max_k |v_k - mean| (triangle
+  /// inequality), exact, O(n) and stateless, so no g_max has to be carried between steps.
+  double maxRelativeSpeed() const;
+  /// Collision cross-section pi ((d_a + d_b)/2)^2 of the pair, m^2.
+  double crossSection(std::size_t a, std::size_t b) const;
+  /// Largest cross-section in the sub-cell, m^2.
+  double maxCrossSection() const;
+  /// P_ab / (sigma_ab g_ab): probability per unit (cross-section x relative speed) that a given
+  /// parcel of the pair meets one real particle of the other in the step,
+  /// W g0 dt / V_sub (m^-3 s), with W real particles per parcel and g0 the Enskog factor.
+  double kernel(std::size_t a, std::size_t b) const;
+  /// Largest kernel() in the sub-cell.
+  double maxKernel() const { return m_max_weight * m_kernel_per_weight; }
+  /// Random numbers for choosing candidates (Stream::CollisionPairs, keyed by step and bin).
+  core::RandomStream& pairStream() { return m_pairs; }
+  /// Random numbers for accepting candidates (Stream::CollisionAcceptance).
+  core::RandomStream& acceptanceStream() { return m_acceptance; }
+  /// A uniformly chosen local index different from a (needs size() >= 2).
+  std::size_t otherThan(std::size_t a) {
+    const std::size_t k = m_pairs.below(m_count - 1);
+    return k >= a ? k + 1 : k;
+  }
+  /// Resolves a collision of a with b: impact parameter sampled uniformly on the
+  /// cross-section, outcome from the CollisionRule, velocities written back, counted.
+  void collide(std::size_t a, std::size_t b);
+  /// Reports the per-parcel collision probability (or candidate load) the scheme used, for
+  /// the time-step warning.
+  void noteLoad(double load) { m_max_load = load > m_max_load ? load : m_max_load; }
+
+ private:
+  friend class CollisionOperator;
+  SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
+                  const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
+                  std::uint64_t bin);
+  double* m_u;
+  double* m_v;
+  double* m_w;
+  const double* m_d;
+  const double* m_rho;
+  const double* m_weight;
+  std::size_t m_count;
+  double m_kernel_per_weight;
+  double m_max_weight = 0.0;
+  const agglomeration::CollisionRule& m_rule;
+  core::RandomStream m_pairs, m_acceptance, m_geometry;
+  std::uint64_t m_collisions = 0, m_agglomerating = 0;
+  double m_max_load = 0.0;
+};
+
+/// How candidate pairs are chosen and accepted in one sub-cell.
+class CollisionScheme {
+ public:
+  virtual ~CollisionScheme() = default;
+  /// Chooses and accepts pairs in one sub-cell, calling sub.collide(a, b) for each event.
+  virtual void collideSubcell(SubcellCollider& sub) const = 0;
+  /// Registered name (as in YAML).
+  virtual std::string_view name() const = 0;
+  /// Name of the load noteLoad() reports, for the warning text.
+  virtual std::string_view loadName() const = 0;
+};
+
+}  // namespace riser::dsmc

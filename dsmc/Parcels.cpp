@@ -1,0 +1,130 @@
+#include "dsmc/Parcels.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace riser::dsmc {
+
+void Parcels::reserve(std::size_t n) {
+  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->reserve(n);
+  m_id.reserve(n);
+  m_bin.reserve(n);
+  m_perm.reserve(n);
+  m_bin_scratch.reserve(n);
+  m_scratch.reserve(n);
+  m_id_scratch.reserve(n);
+}
+
+std::size_t Parcels::add(const ParcelState& p) {
+  m_x.push_back(p.x);
+  m_y.push_back(p.y);
+  m_u.push_back(p.u);
+  m_v.push_back(p.v);
+  m_w.push_back(p.w);
+  m_diameter.push_back(p.diameter);
+  m_density.push_back(p.density);
+  m_weight.push_back(p.weight);
+  m_id.push_back(m_next_id++);
+  m_bin.push_back(0);
+  m_sorted = false;
+  return m_x.size() - 1;
+}
+
+std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags) {
+  if (flags.size() != size()) throw std::invalid_argument("Parcels::removeFlagged: one flag per parcel");
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (flags[k]) continue;
+    if (out != k) {
+      m_x[out] = m_x[k];
+      m_y[out] = m_y[k];
+      m_u[out] = m_u[k];
+      m_v[out] = m_v[k];
+      m_w[out] = m_w[k];
+      m_diameter[out] = m_diameter[k];
+      m_density[out] = m_density[k];
+      m_weight[out] = m_weight[k];
+      m_id[out] = m_id[k];
+      m_bin[out] = m_bin[k];
+    }
+    ++out;
+  }
+  const std::size_t removed = size() - out;
+  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->resize(out);
+  m_id.resize(out);
+  m_bin.resize(out);
+  if (removed > 0) m_sorted = false;
+  return removed;
+}
+
+void Parcels::clear() {
+  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->clear();
+  m_id.clear();
+  m_bin.clear();
+  m_sorted = false;
+}
+
+template <class T>
+void Parcels::gather(std::vector<T>& field, std::vector<T>& scratch) {
+  const std::size_t n = field.size();
+  scratch.resize(n);  // within capacity after warm-up: no allocation
+  const std::uint32_t* perm = m_perm.data();
+  const T* src = field.data();
+  T* dst = scratch.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) dst[k] = src[perm[k]];
+  field.swap(scratch);
+}
+
+void Parcels::sortByBin(const Binning& binning) {
+  const std::size_t n = size();
+  const std::size_t n_bins = binning.bins();
+  m_subcells = static_cast<std::size_t>(binning.subcellsPerCell());
+  const int n_threads = omp_get_max_threads();
+  m_bin_start.resize(n_bins + 1);
+  m_thread_offsets.resize(static_cast<std::size_t>(n_threads) * n_bins);
+  m_perm.resize(n);
+
+  // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks).
+#pragma omp parallel num_threads(n_threads)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
+    std::size_t* count = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
+    std::fill(count, count + n_bins, std::size_t{0});
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::uint32_t b = binning.binOf(m_x[k], m_y[k]);
+      m_bin[k] = b;
+      ++count[b];
+    }
+  }
+  // Exclusive prefix over (bin, thread): chunk t's parcels of bin b follow chunk t-1's,
+  // which is exactly the serial stable order whatever the thread count.
+  std::size_t running = 0;
+  for (std::size_t b = 0; b < n_bins; ++b) {
+    m_bin_start[b] = running;
+    for (int t = 0; t < n_threads; ++t) {
+      std::size_t& slot = m_thread_offsets[static_cast<std::size_t>(t) * n_bins + b];
+      const std::size_t c = slot;
+      slot = running;
+      running += c;
+    }
+  }
+  m_bin_start[n_bins] = running;
+  // Pass 2: scatter indices (reads bin; writes perm).
+#pragma omp parallel num_threads(n_threads)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
+    std::size_t* offset = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
+    for (std::size_t k = lo; k < hi; ++k) m_perm[offset[m_bin[k]]++] = static_cast<std::uint32_t>(k);
+  }
+  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) gather(*f, m_scratch);
+  gather(m_id, m_id_scratch);
+  gather(m_bin, m_bin_scratch);
+  m_sorted = true;
+}
+
+}  // namespace riser::dsmc

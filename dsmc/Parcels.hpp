@@ -1,0 +1,123 @@
+#pragma once
+/// \file Parcels in structure-of-arrays storage, sorted by cell (CONVENTIONS.md, pattern 6).
+///
+/// One std::vector per field. After sortByBin() the parcels of DSMC bin b (a sub-cell of a
+/// gas cell, see Binning) are the contiguous range [binStart(b), binStart(b + 1)), and
+/// since the bins of one gas cell are numbered consecutively, the parcels of gas cell c are
+/// [cellStart(c), cellStart(c) + cellCount(c)). Sorting is a stable counting sort that
+/// allocates nothing once the scratch buffers have grown to the largest population.
+///
+/// Velocities have three components: u (x, lateral), v (y, vertical) and w (out of plane).
+/// w feels no gas velocity and no body force, but it takes part in collisions, so that
+/// collisions are true 3D hard-sphere events as kinetic theory (seed 000 Eq. 19) assumes
+/// (pseudo-3D choice, docs/dsmc.md).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/Grid.hpp"
+
+namespace riser::dsmc {
+
+/// How gas cells are split into DSMC sub-cells: bin = cell * (sx * sy) + si + sx * sj.
+struct Binning {
+  const core::Grid* grid = nullptr;
+  int sx = 1;  ///< sub-cells across a gas cell
+  int sy = 1;  ///< sub-cells along a gas cell
+
+  int subcellsPerCell() const { return sx * sy; }
+  std::size_t bins() const { return grid->cells() * static_cast<std::size_t>(subcellsPerCell()); }
+  /// Bin of a position inside the domain (clamped to the last cell/sub-cell at the far edges).
+  std::uint32_t binOf(double x, double y) const {
+    const double fx = x / grid->dx * sx, fy = y / grid->dy * sy;
+    int gi = static_cast<int>(fx), gj = static_cast<int>(fy);
+    gi = gi < 0 ? 0 : (gi >= grid->nx * sx ? grid->nx * sx - 1 : gi);
+    gj = gj < 0 ? 0 : (gj >= grid->ny * sy ? grid->ny * sy - 1 : gj);
+    const int i = gi / sx, j = gj / sy;
+    const int si = gi - i * sx, sj = gj - j * sy;
+    return static_cast<std::uint32_t>(grid->index(i, j) * static_cast<std::size_t>(subcellsPerCell()) +
+                                      static_cast<std::size_t>(si + sx * sj));
+  }
+  /// Volume of one sub-cell, m^3.
+  double subcellVolume() const { return grid->cellVolume() / subcellsPerCell(); }
+};
+
+/// Initial values of one parcel (named fields, no positional argument lists).
+struct ParcelState {
+  double x = 0.0, y = 0.0;           ///< m
+  double u = 0.0, v = 0.0, w = 0.0;  ///< m/s
+  double diameter = 0.0;             ///< m
+  double density = 0.0;              ///< kg/m^3
+  double weight = 1.0;               ///< real particles per parcel
+};
+
+/// Structure-of-arrays parcel storage.
+class Parcels {
+ public:
+  /// Number of parcels.
+  std::size_t size() const { return m_x.size(); }
+  bool empty() const { return m_x.empty(); }
+  /// Reserves storage for n parcels in every field and scratch buffer.
+  void reserve(std::size_t n);
+  /// Appends a parcel, gives it the next id and returns its index. Invalidates the sort.
+  std::size_t add(const ParcelState& p);
+  /// Removes every parcel whose flag is non-zero, keeping the order of the rest (stable
+  /// compaction, so results do not depend on how removal was scheduled).
+  std::size_t removeFlagged(std::span<const std::uint8_t> flags);
+  void clear();
+
+  // Field access (CONVENTIONS.md: accessors named after fields).
+  std::span<double> x() { return m_x; }
+  std::span<double> y() { return m_y; }
+  std::span<double> u() { return m_u; }
+  std::span<double> v() { return m_v; }
+  std::span<double> w() { return m_w; }
+  std::span<double> diameter() { return m_diameter; }
+  std::span<double> density() { return m_density; }
+  std::span<double> weight() { return m_weight; }
+  std::span<std::uint64_t> id() { return m_id; }
+  std::span<const double> x() const { return m_x; }
+  std::span<const double> y() const { return m_y; }
+  std::span<const double> u() const { return m_u; }
+  std::span<const double> v() const { return m_v; }
+  std::span<const double> w() const { return m_w; }
+  std::span<const double> diameter() const { return m_diameter; }
+  std::span<const double> density() const { return m_density; }
+  std::span<const double> weight() const { return m_weight; }
+  std::span<const std::uint64_t> id() const { return m_id; }
+
+  /// Stable counting sort by bin (positions must lie inside the domain). Threads share the
+  /// histogram and the gather; the result is the serial stable order for any thread count.
+  void sortByBin(const Binning& binning);
+  /// True after sortByBin() until the next add/remove.
+  bool sorted() const { return m_sorted; }
+  /// First parcel of bin b; binStart(bins()) == size().
+  std::size_t binStart(std::size_t b) const { return m_bin_start[b]; }
+  /// Range [cellStart(c), cellStart(c) + cellCount(c)) of gas cell c.
+  std::size_t cellStart(std::size_t c) const { return m_bin_start[c * m_subcells]; }
+  std::size_t cellCount(std::size_t c) const { return m_bin_start[(c + 1) * m_subcells] - cellStart(c); }
+  /// Gas cell of parcel k (valid while sorted).
+  std::size_t cellOf(std::size_t k) const { return m_bin[k] / m_subcells; }
+  /// The next id add() will give (ids are never reused).
+  std::uint64_t nextId() const { return m_next_id; }
+
+ private:
+  template <class T>
+  void gather(std::vector<T>& field, std::vector<T>& scratch);
+
+  std::vector<double> m_x, m_y, m_u, m_v, m_w, m_diameter, m_density, m_weight;
+  std::vector<std::uint64_t> m_id;
+  std::vector<std::uint32_t> m_bin;
+  // Sort scratch: permutation, per-thread histograms, one buffer per field type.
+  std::vector<std::uint32_t> m_perm, m_bin_scratch;
+  std::vector<std::size_t> m_bin_start, m_thread_offsets;
+  std::vector<double> m_scratch;
+  std::vector<std::uint64_t> m_id_scratch;
+  std::size_t m_subcells = 1;
+  std::uint64_t m_next_id = 0;
+  bool m_sorted = false;
+};
+
+}  // namespace riser::dsmc

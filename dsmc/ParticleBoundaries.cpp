@@ -1,0 +1,121 @@
+#include "dsmc/ParticleBoundaries.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/Random.hpp"
+
+namespace riser::dsmc {
+namespace {
+
+using core::BoundaryKind;
+
+/// Wraps a coordinate into [0, length).
+double wrap(double s, double length) {
+  if (s < 0.0) s += length;
+  else if (s >= length) s -= length;
+  if (!(s >= 0.0 && s < length)) {
+    if (s == length) return 0.0;  // round-off of s + length
+    throw std::runtime_error("parcel crossed a periodic box more than once in one step: time step too large");
+  }
+  return s;
+}
+
+/// Seed 000 Eq. (17) on the normal component: velocity -e_w v_n, overshoot mirrored and scaled.
+void rebound(double& s, double& v_n, double wall, double e_w) {
+  s = wall - e_w * (s - wall);
+  v_n = -e_w * v_n;
+}
+
+}  // namespace
+
+ParticleBoundaries::ParticleBoundaries(const core::Grid& grid, const core::Boundaries& sides,
+                                       const ParticleParams& particles)
+    : m_grid(grid), m_sides(sides), m_particles(particles) {
+  if (sides.left.kind == BoundaryKind::Inlet || sides.left.kind == BoundaryKind::Outlet ||
+      sides.right.kind == BoundaryKind::Inlet || sides.right.kind == BoundaryKind::Outlet)
+    throw std::invalid_argument("ParticleBoundaries: lateral sides must be walls or periodic");
+}
+
+double ParticleBoundaries::parcelRate() const {
+  if (!m_particles.inlet.enabled || m_sides.bottom.kind != BoundaryKind::Inlet) return 0.0;
+  return m_particles.inlet.realRate(inletArea(), m_particles.mass()) / m_particles.real_per_parcel;
+}
+
+void ParticleBoundaries::apply(Parcels& parcels) {
+  const std::size_t n = parcels.size();
+  auto x = parcels.x(), y = parcels.y(), u = parcels.u(), v = parcels.v();
+  const auto d = parcels.diameter(), rho = parcels.density(), w = parcels.weight();
+  const double e_w = m_particles.wall_restitution, width = m_grid.width, height = m_grid.height;
+  m_leaving.assign(n, 0);
+  std::size_t leaving = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (m_sides.periodicX()) x[k] = wrap(x[k], width);
+    else if (x[k] < 0.0) rebound(x[k], u[k], 0.0, e_w);
+    else if (x[k] > width) rebound(x[k], u[k], width, e_w);
+    if (m_sides.periodicY()) {
+      y[k] = wrap(y[k], height);
+      continue;
+    }
+    const bool below = y[k] < 0.0, above = y[k] >= height;
+    if (!below && !above) continue;
+    const auto kind = below ? m_sides.bottom.kind : m_sides.top.kind;
+    if (kind == BoundaryKind::Wall) {
+      rebound(y[k], v[k], below ? 0.0 : height, e_w);
+      continue;
+    }
+    m_leaving[k] = 1;  // inlet plane or outlet: the parcel leaves the domain
+    ++leaving;
+    ++(below ? m_balance.exited_bottom : m_balance.exited_top);
+    m_balance.mass_out += w[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
+  }
+  if (leaving > 0) parcels.removeFlagged(m_leaving);
+}
+
+void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step) {
+  const double rate = parcelRate();
+  if (rate <= 0.0) return;
+  core::RandomStream rng(seed, core::Stream::Injection, step, 0);
+  const auto count = static_cast<std::uint64_t>(rate * dt + rng.uniform());  // mean exactly rate dt
+  const double v_in = m_particles.inlet.velocity;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    ParcelState p;
+    p.x = rng.uniform(0.0, m_grid.width);
+    // Entered at a uniformly distributed moment of the step, so the inlet band is uniform.
+    p.y = std::min(v_in * dt * rng.uniform(), 0.999999 * m_grid.dy);
+    p.v = v_in;
+    p.diameter = m_particles.diameter;
+    p.density = m_particles.density;
+    p.weight = m_particles.real_per_parcel;
+    parcels.add(p);
+  }
+  m_balance.injected += count;
+  m_balance.mass_in += static_cast<double>(count) * m_particles.real_per_parcel * m_particles.mass();
+}
+
+void ParticleBoundaries::placeInitial(Parcels& parcels, std::uint64_t seed) {
+  const auto& init = m_particles.initial;
+  if (init.solids_fraction <= 0.0) return;
+  const double domain = m_grid.width * m_grid.height * m_grid.depth;
+  const auto count = static_cast<std::uint64_t>(
+      std::llround(init.solids_fraction * domain / (m_particles.volume() * m_particles.real_per_parcel)));
+  core::RandomStream rng(seed, core::Stream::InitialParcels, 0, 0);
+  const double sd = std::sqrt(init.granular_temperature);
+  parcels.reserve(parcels.size() + count);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    ParcelState p;
+    p.x = rng.uniform(0.0, m_grid.width);
+    p.y = rng.uniform(0.0, m_grid.height);
+    p.u = init.velocity_x + sd * rng.normal();
+    p.v = init.velocity_y + sd * rng.normal();
+    p.w = sd * rng.normal();
+    p.diameter = m_particles.diameter;
+    p.density = m_particles.density;
+    p.weight = m_particles.real_per_parcel;
+    parcels.add(p);
+  }
+  m_balance.initial += count;
+}
+
+}  // namespace riser::dsmc

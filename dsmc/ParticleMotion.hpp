@@ -1,0 +1,63 @@
+#pragma once
+/// \file Equation of motion of the parcels, seed 000 Eq. (6), integrated exactly over a
+/// step with the drag coefficient frozen, and the drag momentum they exchange with the gas.
+///
+///   m dv/dt = D (u_g - v) + m g - V_p grad p + F_v,   D from the drag law (F = D (u_g - v)).
+/// With k = D/m and a = g - V_p grad p / m + F_v / m frozen over dt, the exact solution is
+///   v(dt) = v + [k (u_g - v) + a] dt phi1(k dt),  x(dt) = x + v dt + [k (u_g - v) + a] dt^2 phi2(k dt),
+///   phi1(z) = (1 - e^-z)/z,  phi2(z) = (z - 1 + e^-z)/z^2,
+/// stable and accurate for dt >> tau_p = m/D (tau_p ~ 5 us at 1 um; the seed's particle step
+/// is 1e-7 s, its gas step 1e-5 s). The out-of-plane component w feels no gas velocity and
+/// no body force, only drag towards 0 (the gas has no w).
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "dsmc/Parcels.hpp"
+#include "dsmc/drag/DragLaw.hpp"
+#include "gas/GasField.hpp"
+
+namespace riser::dsmc {
+
+/// Drag exchanged with the gas per gas cell, summed over real particles and sub-steps.
+/// The gas receives exactly minus the parcels' drag impulse (seed 000 Eq. 3, Newton's third law).
+struct DragExchange {
+  std::vector<double> impulse_x, impulse_y;  ///< sum of W J_drag received by the parcels, N s
+  std::vector<double> coefficient;           ///< sum of W D dt, kg (for beta = sum / (V dt_gas))
+  std::vector<double> coefficient_u, coefficient_v;  ///< sum of W D v dt, kg m/s (for s)
+  double time = 0.0;                         ///< accumulated particle time, s
+  void resize(std::size_t cells);
+  void reset();
+  /// Total x and y impulse over the domain, N s.
+  Eigen::Vector2d total() const;
+};
+
+/// phi1(z) = (1 - e^-z)/z and phi2(z) = (z - 1 + e^-z)/z^2, accurate for all z >= 0.
+double phi1(double z);
+double phi2(double z);
+
+class ParticleMotion {
+ public:
+  /// gravity: acceleration vector in the plane, m/s^2 (riser: (0, -9.80665)).
+  ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity);
+
+  /// Advances every parcel over dt in the frozen gas and adds the exchanged drag to `exchange`
+  /// (per gas cell of the parcel at the start of the step). `parcels` must be sorted (the
+  /// loop runs over cells so that each cell's sum has one owner and a fixed order).
+  /// `extra_force` (optional, size 2 * parcels, N per real particle, x then y interleaved)
+  /// is added to the frozen force (the cohesive F_v).
+  void advance(Parcels& parcels, const gas::GasFieldView& gas, double dt, DragExchange& exchange,
+               std::span<const double> extra_force = {}) const;
+
+  const DragLaw& drag() const { return *m_drag; }
+  Eigen::Vector2d gravity() const { return m_gravity; }
+
+ private:
+  std::unique_ptr<DragLaw> m_drag;
+  Eigen::Vector2d m_gravity;
+};
+
+}  // namespace riser::dsmc

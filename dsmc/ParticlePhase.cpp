@@ -1,0 +1,111 @@
+#include "dsmc/ParticlePhase.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/Config.hpp"
+#include "dsmc/CollisionSchemes.hpp"
+#include "dsmc/Porosity.hpp"
+#include "dsmc/drag/DragLaws.hpp"
+
+namespace riser::dsmc {
+
+ParticlePhaseSetup ParticlePhaseSetup::fromYaml(const core::Node& root, const core::Grid& grid,
+                                                const core::Boundaries& sides,
+                                                const agglomeration::CollisionRule& rule, std::uint64_t seed) {
+  ParticlePhaseSetup s;
+  s.grid = grid;
+  s.sides = sides;
+  const core::Node particles = root.child("particles");
+  s.particles = ParticleParams::fromYaml(particles);
+  s.drag = makeDragLaw(particles.child("drag"));
+  const core::Node collision = root.child("collision");
+  s.collision = CollisionParams::fromYaml(collision);
+  s.scheme = makeCollisionScheme(collision);
+  s.rule = &rule;
+  s.seed = seed;
+  return s;
+}
+
+ParticlePhase::ParticlePhase(ParticlePhaseSetup setup)
+    : m_setup(std::move(setup)),
+      m_collisions(m_setup.grid, m_setup.collision, std::move(m_setup.scheme), *m_setup.rule),
+      m_motion(std::move(m_setup.drag), m_setup.gravity),
+      m_boundaries(m_setup.grid, m_setup.sides, m_setup.particles) {
+  if (m_setup.particles.cohesive_force) {
+    if (m_setup.cohesion == nullptr)
+      throw std::invalid_argument("ParticlePhase: particles.cohesive_force needs a cohesion force law");
+    m_cohesive = std::make_unique<CohesiveForce>(*m_setup.cohesion);
+  }
+  m_exchange.resize(m_setup.grid.cells());
+}
+
+void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
+
+void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
+  const Binning binning = m_collisions.binning();
+  m_parcels.sortByBin(binning);
+  m_collisions.collide(m_parcels, dt, m_setup.seed, m_step);
+  std::span<const double> extra;
+  if (m_cohesive) {
+    m_cohesive->compute(m_parcels, binning, m_extra_force);
+    extra = m_extra_force;
+  }
+  m_motion.advance(m_parcels, gas, dt, m_exchange, extra);
+  m_boundaries.apply(m_parcels);
+  m_boundaries.inject(m_parcels, dt, m_setup.seed, m_step);
+  ++m_step;
+}
+
+void ParticlePhase::advance(const gas::GasFieldView& gas, double dt_gas) {
+  m_exchange.reset();
+  const auto n = static_cast<long>(std::ceil(dt_gas / m_setup.particles.time_step * (1.0 - 1e-12)));
+  const double dt = dt_gas / static_cast<double>(std::max(1L, n));
+  for (long k = 0; k < std::max(1L, n); ++k) step(gas, dt);
+}
+
+void ParticlePhase::porosity(std::span<double> eps_g) const { computePorosity(m_parcels, m_setup.grid, eps_g); }
+
+void ParticlePhase::interphaseCoupling(std::span<double> beta, std::span<double> s_x, std::span<double> s_y,
+                                       bool implicit) const {
+  const std::size_t cells = m_setup.grid.cells();
+  if (beta.size() != cells || s_x.size() != cells || s_y.size() != cells)
+    throw std::invalid_argument("interphaseCoupling: one value per cell");
+  const double t = m_exchange.time;
+  const double inv = t > 0.0 ? 1.0 / (m_setup.grid.cellVolume() * t) : 0.0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (implicit) {
+      beta[c] = m_exchange.coefficient[c] * inv;
+      s_x[c] = m_exchange.coefficient_u[c] * inv;
+      s_y[c] = m_exchange.coefficient_v[c] * inv;
+    } else {
+      beta[c] = 0.0;
+      s_x[c] = -m_exchange.impulse_x[c] * inv;  // Newton's third law, seed 000 Eq. (3)
+      s_y[c] = -m_exchange.impulse_y[c] * inv;
+    }
+  }
+}
+
+Eigen::Vector3d ParticlePhase::momentum() const {
+  Eigen::Vector3d p{0.0, 0.0, 0.0};
+  const auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w(), d = m_parcels.diameter(),
+             rho = m_parcels.density(), wt = m_parcels.weight();
+  for (std::size_t k = 0; k < m_parcels.size(); ++k) {
+    const double m = wt[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
+    p += m * Eigen::Vector3d{u[k], v[k], w[k]};
+  }
+  return p;
+}
+
+double ParticlePhase::kineticEnergy() const {
+  double e = 0.0;
+  const auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w(), d = m_parcels.diameter(),
+             rho = m_parcels.density(), wt = m_parcels.weight();
+  for (std::size_t k = 0; k < m_parcels.size(); ++k) {
+    const double m = wt[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
+    e += 0.5 * m * (u[k] * u[k] + v[k] * v[k] + w[k] * w[k]);
+  }
+  return e;
+}
+
+}  // namespace riser::dsmc

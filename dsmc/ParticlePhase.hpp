@@ -1,0 +1,103 @@
+#pragma once
+/// \file The whole particle step, in the order the module owns it:
+///   sort by sub-cell -> DSMC collisions -> cohesive force (optional) -> equation of
+///   motion (Eq. 6, exact exponential step) -> walls / periodic / outlet -> injection.
+/// The app's run driver calls advance() once per gas step; it runs the particle sub-steps
+/// (seed 000 Table 1: 1e-7 s particle vs 1e-5 s gas) against the frozen gas and collects
+/// the drag exchanged, the porosity and the counters the output needs.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "agglomeration/CohesionForceLaw.hpp"
+#include "agglomeration/CollisionRule.hpp"
+#include "core/Boundaries.hpp"
+#include "core/Grid.hpp"
+#include "dsmc/CohesiveForce.hpp"
+#include "dsmc/CollisionOperator.hpp"
+#include "dsmc/ParticleBoundaries.hpp"
+#include "dsmc/ParticleMotion.hpp"
+#include "dsmc/ParticleParams.hpp"
+#include "dsmc/Parcels.hpp"
+#include "gas/GasField.hpp"
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::dsmc {
+
+/// What a ParticlePhase is built from (named, so tests can build one without YAML).
+struct ParticlePhaseSetup {
+  core::Grid grid;
+  core::Boundaries sides;
+  ParticleParams particles;
+  CollisionParams collision;
+  std::unique_ptr<DragLaw> drag;
+  std::unique_ptr<CollisionScheme> scheme;
+  const agglomeration::CollisionRule* rule = nullptr;          ///< must outlive the phase
+  const agglomeration::CohesionForceLaw* cohesion = nullptr;   ///< required if particles.cohesive_force
+  Eigen::Vector2d gravity{0.0, -9.80665};
+  std::uint64_t seed = 1;
+
+  /// Reads `particles:` (with `drag:`) and `collision:` from the root of the configuration.
+  static ParticlePhaseSetup fromYaml(const core::Node& root, const core::Grid& grid, const core::Boundaries& sides,
+                                     const agglomeration::CollisionRule& rule, std::uint64_t seed);
+};
+
+class ParticlePhase {
+ public:
+  explicit ParticlePhase(ParticlePhaseSetup setup);
+  ParticlePhase(const ParticlePhase&) = delete;  // members point into m_setup
+  ParticlePhase& operator=(const ParticlePhase&) = delete;
+
+  /// Places `particles.initial` (call once before the first step).
+  void placeInitial();
+  /// One particle step of length dt in the frozen gas.
+  void step(const gas::GasFieldView& gas, double dt);
+  /// The sub-steps of one gas step: ceil(dt_gas / particles.time_step) equal steps.
+  /// Resets and then fills exchange() for this gas step.
+  void advance(const gas::GasFieldView& gas, double dt_gas);
+
+  /// eps_g per cell from the current positions (seed 000 Eqs. 12-13, see Porosity.hpp).
+  void porosity(std::span<double> eps_g) const;
+  /// Interphase coupling for the gas over the last advance(): force per unit volume on the
+  /// gas f = s - beta u_g. Conservative form (beta = 0): s = -sum W J / (V dt_gas), so the
+  /// gas receives exactly minus the momentum the parcels received. Implicit form: beta =
+  /// sum W D / V, s = sum W D v / V (time-averaged over the sub-steps).
+  void interphaseCoupling(std::span<double> beta, std::span<double> s_x, std::span<double> s_y,
+                          bool implicit) const;
+
+  Parcels& parcels() { return m_parcels; }
+  const Parcels& parcels() const { return m_parcels; }
+  const CollisionOperator& collisions() const { return m_collisions; }
+  CollisionOperator& collisions() { return m_collisions; }
+  const ParcelBalance& balance() const { return m_boundaries.balance(); }
+  const ParticleBoundaries& boundaries() const { return m_boundaries; }
+  const DragExchange& exchange() const { return m_exchange; }
+  const ParticleParams& particles() const { return m_setup.particles; }
+  const core::Grid& grid() const { return m_setup.grid; }
+  /// Particle steps taken so far (the step part of every random key).
+  std::uint64_t stepIndex() const { return m_step; }
+  /// Sum over real particles of m v (x, y, z), kg m/s.
+  Eigen::Vector3d momentum() const;
+  /// Sum over real particles of m |v|^2 / 2, J.
+  double kineticEnergy() const;
+
+ private:
+  ParticlePhaseSetup m_setup;
+  Parcels m_parcels;
+  CollisionOperator m_collisions;
+  ParticleMotion m_motion;
+  ParticleBoundaries m_boundaries;
+  std::unique_ptr<CohesiveForce> m_cohesive;
+  DragExchange m_exchange;
+  std::vector<double> m_extra_force;
+  std::uint64_t m_step = 0;
+};
+
+}  // namespace riser::dsmc

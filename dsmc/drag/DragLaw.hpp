@@ -1,0 +1,44 @@
+#pragma once
+/// \file Interface of a gas-particle drag law (CONVENTIONS.md, pattern 9).
+///
+/// A law returns the implicit coefficient D (kg/s) of the drag on one real particle,
+/// F_d = D (u_g - v), with u_g the interstitial gas velocity and v the particle velocity.
+/// The force F_d excludes the buoyancy-like term -V_p grad p, which seed 000 Eq. (6)
+/// carries separately. Every law tends to Stokes, D -> 3 pi mu d, as Re -> 0 and
+/// eps_g -> 1 (within the law's own small-Re error; contract test in tests/dsmc).
+
+#include <memory>
+#include <string_view>
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::dsmc {
+
+/// Local state a drag law needs (SI).
+struct DragInput {
+  double gas_density = 0.0;    ///< rho_g, kg/m^3
+  double gas_viscosity = 0.0;  ///< mu_g, Pa s
+  double diameter = 0.0;       ///< d, m
+  double porosity = 1.0;       ///< eps_g in the parcel's cell (pseudo-3D, seed 000 Eq. 13)
+  double slip = 0.0;           ///< |u_g - v|, interstitial slip speed, m/s
+
+  /// Particle Reynolds number on the interstitial slip, seed 000 Eq. (9).
+  double reynolds() const { return gas_density * diameter * slip / gas_viscosity; }
+};
+
+/// One drag correlation.
+class DragLaw {
+ public:
+  virtual ~DragLaw() = default;
+  /// D >= 0 in kg/s with F_d = D (u_g - v) on one real particle.
+  virtual double coefficient(const DragInput& in) const = 0;
+  /// Registered name (as in YAML).
+  virtual std::string_view name() const = 0;
+};
+
+/// Stokes coefficient 3 pi mu d, the common small-Re limit of every law.
+double stokesCoefficient(const DragInput& in);
+
+}  // namespace riser::dsmc

@@ -1,0 +1,14 @@
+#include "dsmc/drag/Stokes.hpp"
+
+#include "core/Constants.hpp"
+
+namespace riser::dsmc {
+
+// Stokes (1851): F = 3 pi mu d (u - v).
+double stokesCoefficient(const DragInput& in) { return 3.0 * core::PI * in.gas_viscosity * in.diameter; }
+
+double Stokes::coefficient(const DragInput& in) const { return stokesCoefficient(in); }
+
+std::unique_ptr<DragLaw> Stokes::make(const core::Node&) { return std::make_unique<Stokes>(); }
+
+}  // namespace riser::dsmc
