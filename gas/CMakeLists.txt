@@ -1,7 +1,15 @@
 # gas: staggered-grid porosity-weighted SIMPLEC solver, subgrid models, pressure solvers.
 # Depends only on core (CONVENTIONS.md, pattern 15). See README.md.
 add_library(riser_gas
+  Deardorff.cpp
+  EigenPressureSolver.cpp
+  FftPressureSolver.cpp
   GasField.cpp
+  GasParams.cpp
+  GasSolver.cpp
+  PressureSolvers.cpp
+  PressureSystem.cpp
+  SubgridModels.cpp
 )
 target_include_directories(riser_gas PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riser_gas PUBLIC riser_core Eigen3::Eigen PkgConfig::FFTW3 PRIVATE riser_warnings)

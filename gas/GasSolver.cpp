@@ -1,0 +1,679 @@
+#include "gas/GasSolver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "gas/PressureSolvers.hpp"
+#include "gas/SubgridModels.hpp"
+
+namespace riser::gas {
+namespace {
+
+using core::BoundaryKind;
+
+/// Deferred-correction increment φ_face − φ_upwind for upwind-side difference a = φ_U − φ_UU
+/// and downwind difference b = φ_D − φ_U (written without r = a/b so that b = 0 is harmless).
+inline double limitedIncrement(Convection scheme, double a, double b) {
+  switch (scheme) {
+    case Convection::Upwind: return 0.0;
+    case Convection::Central: return 0.5 * b;
+    case Convection::VanLeer:  // ½ ψ(r) b with ψ = (r + |r|)/(1 + |r|) (van Leer 1974)
+      return a * b > 0.0 ? a * b / (a + b) : 0.0;
+    case Convection::Minmod:
+      return a * b > 0.0 ? 0.5 * (a > 0.0 ? std::min(a, b) : std::max(a, b)) : 0.0;
+  }
+  return 0.0;
+}
+
+/// Deferred part F (φ_face − φ_U) of the flux F (signed along +axis) through the face between
+/// m1 and p1 on a line of values m2, m1 | p1, p2.
+inline double deferredFlux(Convection scheme, double f, double m2, double m1, double p1, double p2) {
+  if (f >= 0.0) return f * limitedIncrement(scheme, m1 - m2, p1 - m1);
+  return f * limitedIncrement(scheme, p1 - p2, m1 - p1);
+}
+
+/// Tangential-velocity condition of a side: Dirichlet (value) or zero gradient.
+struct Tangential {
+  bool dirichlet = false;
+  double value = 0.0;
+};
+
+Tangential tangential(const core::Boundary& b) {
+  switch (b.kind) {
+    case BoundaryKind::Wall: return {!b.slip, b.slip ? 0.0 : b.wall_velocity};
+    case BoundaryKind::Inlet: return {true, 0.0};    // plug inflow: no tangential velocity
+    case BoundaryKind::Outlet: return {false, 0.0};  // zero gradient
+    case BoundaryKind::Periodic: return {false, 0.0};
+  }
+  return {};
+}
+
+}  // namespace
+
+void GasSolver::Coefficients::resize(std::size_t n) {
+  for (auto* a : {&ap, &ae, &aw, &an, &as, &b}) a->assign(n, 0.0);
+}
+
+GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const GasParams& params)
+    : m_grid(grid),
+      m_bc(bc),
+      m_params(params),
+      m_periodic_x(bc.periodicX()),
+      m_periodic_y(bc.periodicY()),
+      m_outlet(bc.top.kind == BoundaryKind::Outlet) {
+  if (bc.left.kind == BoundaryKind::Inlet || bc.left.kind == BoundaryKind::Outlet ||
+      bc.right.kind == BoundaryKind::Inlet || bc.right.kind == BoundaryKind::Outlet) {
+    throw std::invalid_argument("GasSolver: inlets and outlets are only supported at the bottom and top");
+  }
+  if (bc.bottom.kind == BoundaryKind::Outlet || bc.top.kind == BoundaryKind::Inlet) {
+    throw std::invalid_argument("GasSolver: the inlet must be at the bottom and the outlet at the top");
+  }
+  const int nx = grid.nx, ny = grid.ny;
+  m_iu_lo = m_periodic_x ? 0 : 1;
+  m_iu_hi = nx;
+  m_jv_lo = m_periodic_y ? 0 : 1;
+  m_jv_hi = m_outlet ? ny + 1 : ny;
+  m_ax = grid.dy * grid.depth;
+  m_ay = grid.dx * grid.depth;
+  m_vol = grid.cellVolume();
+  const std::size_t nu = static_cast<std::size_t>(nx + 1) * ny, nv = static_cast<std::size_t>(nx) * (ny + 1);
+  const std::size_t nc = grid.cells();
+  m_u.assign(nu, 0.0);
+  m_v.assign(nv, 0.0);
+  m_p.assign(nc, 0.0);
+  m_eps.assign(nc, 1.0);
+  m_eps_old.assign(nc, 1.0);
+  m_mu.assign(nc, params.viscosity);
+  m_strain.assign(nc, 0.0);
+  m_beta.assign(nc, 0.0);
+  m_sx.assign(nc, 0.0);
+  m_sy.assign(nc, 0.0);
+  m_gx.assign(nu, 0.0);
+  m_gy.assign(nv, 0.0);
+  m_du.assign(nu, 0.0);
+  m_dv.assign(nv, 0.0);
+  m_rhs.assign(nc, 0.0);
+  m_pc.assign(nc, 0.0);
+  m_cu.resize(nu);
+  m_cv.resize(nv);
+  m_system.resize(nx, ny, m_periodic_x, m_periodic_y);
+  m_subgrid = makeSubgridModel(params);
+  m_pressure_solver = makePressureSolver(params.solver.pressure_solver);
+  // Initial field: uniform (default zero, seed 000 sec. 2.4) or plug flow from the inlet.
+  const double u0 = params.initial.velocity_x;
+  const double v0 = params.initial.from_inlet && bc.bottom.kind == BoundaryKind::Inlet ? bc.bottom.gas_velocity
+                                                                                       : params.initial.velocity_y;
+  for (int j = 0; j < ny; ++j)
+    for (int i = m_iu_lo; i < m_iu_hi; ++i) m_u[iu(i, j)] = u0;
+  for (int j = m_jv_lo; j < m_jv_hi; ++j)
+    for (int i = 0; i < nx; ++i) m_v[iv(i, j)] = v0;
+  applyBoundaryValues();
+  m_p.assign(nc, bc.top.kind == BoundaryKind::Outlet ? bc.top.pressure : 0.0);
+  computeFluxes();
+  updateViscosity();
+}
+
+GasSolver::~GasSolver() = default;
+
+GasFieldView GasSolver::view() const {
+  GasFieldView view;
+  view.grid = &m_grid;
+  view.u = m_u;
+  view.v = m_v;
+  view.pressure = m_p;
+  view.porosity = m_eps;
+  view.density = m_params.density;
+  view.viscosity = m_params.viscosity;
+  view.periodic_x = m_periodic_x;
+  view.periodic_y = m_periodic_y;
+  return view;
+}
+
+void GasSolver::setPorosity(std::span<const double> eps_g) {
+  if (eps_g.size() != m_eps.size()) throw std::invalid_argument("GasSolver::setPorosity: size is not nx*ny");
+  for (std::size_t c = 0; c < eps_g.size(); ++c) {
+    if (!(eps_g[c] > 0.0 && eps_g[c] <= 1.0)) throw std::invalid_argument("GasSolver::setPorosity: porosity outside (0, 1]");
+  }
+  std::copy(eps_g.begin(), eps_g.end(), m_eps.begin());
+  if (m_step == 0) std::copy(eps_g.begin(), eps_g.end(), m_eps_old.begin());  // the initial field
+  m_coefficients_dirty = true;
+}
+
+void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<const double> source_x,
+                                      std::span<const double> source_y) {
+  if (beta.size() != m_beta.size() || source_x.size() != m_sx.size() || source_y.size() != m_sy.size()) {
+    throw std::invalid_argument("GasSolver::setInterphaseCoupling: arrays must have nx*ny entries");
+  }
+  bool beta_changed = false;
+  for (std::size_t c = 0; c < beta.size(); ++c) {
+    if (!(beta[c] >= 0.0)) throw std::invalid_argument("GasSolver::setInterphaseCoupling: beta must be >= 0");
+    beta_changed = beta_changed || beta[c] != m_beta[c];
+  }
+  std::copy(beta.begin(), beta.end(), m_beta.begin());
+  std::copy(source_x.begin(), source_x.end(), m_sx.begin());
+  std::copy(source_y.begin(), source_y.end(), m_sy.begin());
+  if (beta_changed) m_coefficients_dirty = true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Face and corner values.
+
+double GasSolver::epsU(int i, int j) const {
+  if (!m_periodic_x && i == 0) return m_eps[ic(0, j)];
+  if (!m_periodic_x && i == m_grid.nx) return m_eps[ic(m_grid.nx - 1, j)];
+  return 0.5 * (m_eps[ic(wrapX(i - 1), j)] + m_eps[ic(wrapX(i), j)]);
+}
+double GasSolver::epsV(int i, int j) const {
+  if (!m_periodic_y && j == 0) return m_eps[ic(i, 0)];
+  if (!m_periodic_y && j == m_grid.ny) return m_eps[ic(i, m_grid.ny - 1)];
+  return 0.5 * (m_eps[ic(i, wrapY(j - 1))] + m_eps[ic(i, wrapY(j))]);
+}
+double GasSolver::epsOldU(int i, int j) const {
+  if (!m_periodic_x && i == 0) return m_eps_old[ic(0, j)];
+  if (!m_periodic_x && i == m_grid.nx) return m_eps_old[ic(m_grid.nx - 1, j)];
+  return 0.5 * (m_eps_old[ic(wrapX(i - 1), j)] + m_eps_old[ic(wrapX(i), j)]);
+}
+double GasSolver::epsOldV(int i, int j) const {
+  if (!m_periodic_y && j == 0) return m_eps_old[ic(i, 0)];
+  if (!m_periodic_y && j == m_grid.ny) return m_eps_old[ic(i, m_grid.ny - 1)];
+  return 0.5 * (m_eps_old[ic(i, wrapY(j - 1))] + m_eps_old[ic(i, wrapY(j))]);
+}
+
+// Mean of ε μ over the (up to) four cells touching the corner; at a side, its two cells.
+double GasSolver::cornerEpsMu(int i, int j) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  int i0 = i - 1, i1 = i, j0 = j - 1, j1 = j;
+  if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
+  else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
+  if (m_periodic_y) { j0 = wrapY(j0); j1 = wrapY(j1); }
+  else { j0 = std::max(j0, 0); j1 = std::min(j1, ny - 1); }
+  const auto em = [&](int a, int b) { return m_eps[ic(a, b)] * m_mu[ic(a, b)]; };
+  return 0.25 * (em(i0, j0) + em(i1, j0) + em(i0, j1) + em(i1, j1));
+}
+
+// u at face column i and row j, any integers: periodic wrap; beyond a non-periodic x-range
+// linear extrapolation; ghost rows below/above from the tangential condition of that side.
+double GasSolver::uAt(int i, int j) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  if (m_periodic_y) j = ((j % ny) + ny) % ny;
+  if (m_periodic_x) i = ((i % nx) + nx) % nx;
+  else if (i < 0) return 2.0 * uAt(0, j) - uAt(1, j);
+  else if (i > nx) return 2.0 * uAt(nx, j) - uAt(nx - 1, j);
+  if (j < 0 || j >= ny) {
+    const double inner = m_u[iu(i, j < 0 ? 0 : ny - 1)];
+    const Tangential t = tangential(j < 0 ? m_bc.bottom : m_bc.top);
+    return t.dirichlet ? 2.0 * t.value - inner : inner;
+  }
+  return m_u[iu(i, j)];
+}
+
+double GasSolver::vAt(int i, int j) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  if (m_periodic_x) i = ((i % nx) + nx) % nx;
+  if (m_periodic_y) j = ((j % ny) + ny) % ny;
+  else if (j < 0) return 2.0 * vAt(i, 0) - vAt(i, 1);
+  else if (j > ny) return 2.0 * vAt(i, ny) - vAt(i, ny - 1);
+  if (i < 0 || i >= nx) {
+    const double inner = m_v[iv(i < 0 ? 0 : nx - 1, j)];
+    const Tangential t = tangential(i < 0 ? m_bc.left : m_bc.right);
+    return t.dirichlet ? 2.0 * t.value - inner : inner;
+  }
+  return m_v[iv(i, j)];
+}
+
+// ---------------------------------------------------------------------------------------
+// Boundary values, fluxes, viscosity.
+
+// Writes the fixed boundary faces: walls (zero normal velocity), inlet (v = U / ε, the
+// superficial inlet velocity made interstitial), periodic copies.
+void GasSolver::applyBoundaryValues() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  for (int j = 0; j < ny; ++j) {
+    if (m_periodic_x) m_u[iu(nx, j)] = m_u[iu(0, j)];
+    else m_u[iu(0, j)] = m_u[iu(nx, j)] = 0.0;
+  }
+  for (int i = 0; i < nx; ++i) {
+    if (m_periodic_y) {
+      m_v[iv(i, ny)] = m_v[iv(i, 0)];
+      continue;
+    }
+    m_v[iv(i, 0)] = m_bc.bottom.kind == BoundaryKind::Inlet ? m_bc.bottom.gas_velocity / m_eps[ic(i, 0)] : 0.0;
+    if (!m_outlet) m_v[iv(i, ny)] = 0.0;
+  }
+}
+
+// Mass fluxes ρ ε_f u_f A through every face (kg/s), from the current velocities.
+void GasSolver::computeFluxes() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double rho = m_params.density;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i) m_gx[iu(i, j)] = rho * epsU(i, j) * m_u[iu(i, j)] * m_ax;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) m_gy[iv(i, j)] = rho * epsV(i, j) * m_v[iv(i, j)] * m_ay;
+}
+
+// |S| = √(2 S:S) per cell (normal strains exact at the centre, shear strain the mean of the
+// four corner values), then μ_eff = μ_lam + μ_t from the subgrid model (seed 000 Eq. 5).
+void GasSolver::updateViscosity() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double dx = m_grid.dx, dy = m_grid.dy;
+  const auto shear = [&](int i, int j) {  // ∂u/∂y + ∂v/∂x at corner (i dx, j dy)
+    return (uAt(i, j) - uAt(i, j - 1)) / dy + (vAt(i, j) - vAt(i - 1, j)) / dx;
+  };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
+      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
+      const double sxy = 0.125 * (shear(i, j) + shear(i + 1, j) + shear(i, j + 1) + shear(i + 1, j + 1));
+      m_strain[ic(i, j)] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
+      m_mu[ic(i, j)] = m_params.viscosity;
+    }
+  }
+  m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);
+}
+
+// SIMPLEC: u'_f = d_f (p'_L − p'_R) with d_f = ε_f A_f / ã_f and ã_f = ρ ε_f V/Δt + β_f V,
+// the part of a_P left after subtracting Σ a_nb (Van Doormaal & Raithby 1984). The
+// converged solution does not depend on d, only the convergence rate does; this choice keeps
+// the pressure operator constant-coefficient (FFT-direct) whenever ε and β are uniform.
+void GasSolver::updatePressureSystem(double dt) {
+  if (!m_coefficients_dirty && dt == m_coefficients_dt) return;
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double rho = m_params.density;
+  std::fill(m_system.cx.begin(), m_system.cx.end(), 0.0);
+  std::fill(m_system.cy.begin(), m_system.cy.end(), 0.0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = m_iu_lo; i < m_iu_hi; ++i) {
+      const double e = epsU(i, j);
+      const double beta = 0.5 * (m_beta[ic(wrapX(i - 1), j)] + m_beta[ic(wrapX(i), j)]);
+      const double d = e * m_ax / (rho * e * m_vol / dt + beta * m_vol);
+      m_du[iu(i, j)] = d;
+      m_system.cx[iu(i, j)] = rho * e * m_ax * d;
+    }
+  }
+  for (int j = m_jv_lo; j < m_jv_hi; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double e = epsV(i, j);
+      const int jl = wrapY(j - 1), jh = j == ny ? ny - 1 : wrapY(j);
+      const double beta = 0.5 * (m_beta[ic(i, jl)] + m_beta[ic(i, jh)]);
+      const double d = e * m_ay / (rho * e * m_vol / dt + beta * m_vol);
+      m_dv[iv(i, j)] = d;
+      // The outlet face sits half a cell from the last centre, with p' = 0 on it: twice the coefficient.
+      m_system.cy[iv(i, j)] = (j == ny ? 2.0 : 1.0) * rho * e * m_ay * d;
+    }
+  }
+  m_pressure_solver->setCoefficients(m_system);
+  m_coefficients_dirty = false;
+  m_coefficients_dt = dt;
+}
+
+// ---------------------------------------------------------------------------------------
+// Momentum equations. Each unknown face gets aP φ = Σ a_nb φ_nb + b with the conservative
+// finite-volume form on its staggered control volume: implicit Euler, upwind convection
+// (hybrid: implicit upwind + deferred correction to the configured scheme), central
+// diffusion of ε μ ∇φ, the rest of ∇·(ε τ) (seed 000 Eq. 4) explicit, −ε ∇p, ε ρ g, ε b and
+// the interphase force s − β u (β implicit).
+
+void GasSolver::assembleU(double dt) {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
+  const Convection scheme = m_params.solver.convection;
+  const Tangential top = tangential(m_bc.top), bottom = tangential(m_bc.bottom);
+  const auto gx = [&](int i, int j) { return m_gx[iu(m_periodic_x ? (i + nx) % nx : i, j)]; };
+  const auto cellT = [&](int c, int j) {  // ε τ'_xx at a cell centre without the implicit ε μ ∂u/∂x
+    const double dudx = (m_u[iu(c + 1, j)] - m_u[iu(c, j)]) / dx;
+    const double div = dudx + (m_v[iv(c, j + 1)] - m_v[iv(c, j)]) / dy;
+    return m_eps[ic(c, j)] * m_mu[ic(c, j)] * (dudx - 2.0 / 3.0 * div);
+  };
+  const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (vAt(i, j) - vAt(i - 1, j)) / dx; };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = m_iu_lo; i < m_iu_hi; ++i) {
+      const std::size_t P = iu(i, j);
+      const int cl = wrapX(i - 1), cr = wrapX(i);
+      const double fe = 0.5 * (gx(i, j) + gx(i + 1, j)), fw = 0.5 * (gx(i - 1, j) + gx(i, j));
+      const double fn = 0.5 * (m_gy[iv(cl, j + 1)] + m_gy[iv(cr, j + 1)]);
+      const double fs = 0.5 * (m_gy[iv(cl, j)] + m_gy[iv(cr, j)]);
+      const double de = m_eps[ic(cr, j)] * m_mu[ic(cr, j)] * m_ax / dx;
+      const double dw = m_eps[ic(cl, j)] * m_mu[ic(cl, j)] * m_ax / dx;
+      const double dn = cornerEpsMu(i, j + 1) * m_ay / dy, ds = cornerEpsMu(i, j) * m_ay / dy;
+      const double e = epsU(i, j), e_old = epsOldU(i, j);
+      const double beta = 0.5 * (m_beta[ic(cl, j)] + m_beta[ic(cr, j)]);
+      double ap = rho * e * vol / dt + beta * vol;
+      double b = rho * e_old * vol * m_u_old[P] / dt + 0.5 * (m_sx[ic(cl, j)] + m_sx[ic(cr, j)]) * vol -
+                 e * m_ax * (m_p[ic(cr, j)] - m_p[ic(cl, j)]) + e * m_params.body_force_x * vol;
+      // east / west faces lie on cell centres: always interior for an unknown u
+      const double ae = std::max(-fe, 0.0) + de, aw = std::max(fw, 0.0) + dw;
+      ap += std::max(fe, 0.0) + de + std::max(-fw, 0.0) + dw;
+      b -= deferredFlux(scheme, fe, uAt(i - 1, j), uAt(i, j), uAt(i + 1, j), uAt(i + 2, j));
+      b += deferredFlux(scheme, fw, uAt(i - 2, j), uAt(i - 1, j), uAt(i, j), uAt(i + 1, j));
+      double an = 0.0, as = 0.0;
+      if (m_periodic_y || j < ny - 1) {
+        an = std::max(-fn, 0.0) + dn;
+        ap += std::max(fn, 0.0) + dn;
+        b -= deferredFlux(scheme, fn, uAt(i, j - 1), uAt(i, j), uAt(i, j + 1), uAt(i, j + 2));
+      } else {  // top side: tangential condition on the face half a cell away
+        if (top.dirichlet) { ap += 2.0 * dn; b += 2.0 * dn * top.value; }
+        if (fn > 0.0) ap += fn;
+        else b -= fn * top.value;
+      }
+      if (m_periodic_y || j > 0) {
+        as = std::max(fs, 0.0) + ds;
+        ap += std::max(-fs, 0.0) + ds;
+        b += deferredFlux(scheme, fs, uAt(i, j - 2), uAt(i, j - 1), uAt(i, j), uAt(i, j + 1));
+      } else {  // bottom side
+        if (bottom.dirichlet) { ap += 2.0 * ds; b += 2.0 * ds * bottom.value; }
+        if (fs < 0.0) ap -= fs;
+        else b += fs * bottom.value;
+      }
+      // explicit remainder of ∇·(ε τ): ∂x(εμ(∂u/∂x − ⅔∇·u)) + ∂y(εμ ∂v/∂x)
+      b += m_ax * (cellT(cr, j) - cellT(cl, j)) + m_ay * (cornerQ(i, j + 1) - cornerQ(i, j));
+      m_cu.ap[P] = ap;
+      m_cu.ae[P] = ae;
+      m_cu.aw[P] = aw;
+      m_cu.an[P] = an;
+      m_cu.as[P] = as;
+      m_cu.b[P] = b;
+    }
+  }
+}
+
+void GasSolver::assembleV(double dt) {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
+  const Convection scheme = m_params.solver.convection;
+  const Tangential left = tangential(m_bc.left), right = tangential(m_bc.right);
+  const auto gy = [&](int i, int j) { return m_gy[iv(i, m_periodic_y ? (j + ny) % ny : j)]; };
+  const auto cellT = [&](int i, int c) {  // ε τ'_yy at a cell centre without the implicit ε μ ∂v/∂y
+    const double dvdy = (m_v[iv(i, c + 1)] - m_v[iv(i, c)]) / dy;
+    const double div = dvdy + (m_u[iu(i + 1, c)] - m_u[iu(i, c)]) / dx;
+    return m_eps[ic(i, c)] * m_mu[ic(i, c)] * (dvdy - 2.0 / 3.0 * div);
+  };
+  const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (uAt(i, j) - uAt(i, j - 1)) / dy; };
+  for (int j = m_jv_lo; j < m_jv_hi; ++j) {
+    const bool outlet_face = j == ny;
+    const int rb = wrapY(j - 1), ra = outlet_face ? ny - 1 : wrapY(j);  // cell rows below / above
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t P = iv(i, j);
+      const double fn = outlet_face ? m_gy[P] : 0.5 * (gy(i, j) + gy(i, j + 1));
+      const double fs = 0.5 * (gy(i, j - 1) + gy(i, j));
+      const double fe = 0.5 * (m_gx[iu(i + 1, rb)] + m_gx[iu(i + 1, ra)]);
+      const double fw = 0.5 * (m_gx[iu(i, rb)] + m_gx[iu(i, ra)]);
+      const double dn = outlet_face ? 0.0 : m_eps[ic(i, ra)] * m_mu[ic(i, ra)] * m_ay / dy;
+      const double ds = m_eps[ic(i, rb)] * m_mu[ic(i, rb)] * m_ay / dy;
+      const double de = cornerEpsMu(i + 1, j) * m_ax / dx, dw = cornerEpsMu(i, j) * m_ax / dx;
+      const double e = epsV(i, j), e_old = epsOldV(i, j);
+      const double beta = 0.5 * (m_beta[ic(i, rb)] + m_beta[ic(i, ra)]);
+      // outlet: ghost pressure 2 p_out − p_P puts p_out on the face (half a cell away)
+      const double dp = outlet_face ? 2.0 * (m_bc.top.pressure - m_p[ic(i, rb)]) : m_p[ic(i, ra)] - m_p[ic(i, rb)];
+      double ap = rho * e * vol / dt + beta * vol;
+      double b = rho * e_old * vol * m_v_old[P] / dt + 0.5 * (m_sy[ic(i, rb)] + m_sy[ic(i, ra)]) * vol -
+                 e * m_ay * dp + e * (m_params.body_force_y - rho * m_params.gravity) * vol;
+      const double as = std::max(fs, 0.0) + ds;
+      ap += std::max(-fs, 0.0) + ds;
+      b += deferredFlux(scheme, fs, vAt(i, j - 2), vAt(i, j - 1), vAt(i, j), vAt(i, j + 1));
+      double an = 0.0;
+      if (!outlet_face) {
+        an = std::max(-fn, 0.0) + dn;
+        ap += std::max(fn, 0.0) + dn;
+        b -= deferredFlux(scheme, fn, vAt(i, j - 1), vAt(i, j), vAt(i, j + 1), vAt(i, j + 2));
+        b += m_ay * (cellT(i, ra) - cellT(i, rb)) + m_ax * (cornerQ(i + 1, j) - cornerQ(i, j));
+      } else if (fn > 0.0) {
+        ap += fn;  // zero-gradient outflow
+      } else {
+        b -= fn * m_v[P];  // backflow carries the current face value (explicit)
+      }
+      double ae = 0.0, aw = 0.0;
+      if (m_periodic_x || i < nx - 1) {
+        ae = std::max(-fe, 0.0) + de;
+        ap += std::max(fe, 0.0) + de;
+        b -= deferredFlux(scheme, fe, vAt(i - 1, j), vAt(i, j), vAt(i + 1, j), vAt(i + 2, j));
+      } else {
+        if (right.dirichlet) { ap += 2.0 * de; b += 2.0 * de * right.value; }
+        if (fe > 0.0) ap += fe;
+        else b -= fe * right.value;
+      }
+      if (m_periodic_x || i > 0) {
+        aw = std::max(fw, 0.0) + dw;
+        ap += std::max(-fw, 0.0) + dw;
+        b += deferredFlux(scheme, fw, vAt(i - 2, j), vAt(i - 1, j), vAt(i, j), vAt(i + 1, j));
+      } else {
+        if (left.dirichlet) { ap += 2.0 * dw; b += 2.0 * dw * left.value; }
+        if (fw < 0.0) ap -= fw;
+        else b += fw * left.value;
+      }
+      m_cv.ap[P] = ap;
+      m_cv.ae[P] = ae;
+      m_cv.aw[P] = aw;
+      m_cv.an[P] = an;
+      m_cv.as[P] = as;
+      m_cv.b[P] = b;
+    }
+  }
+}
+
+// Symmetric Gauss–Seidel on the u equations (reads/writes m_u at unknown faces only).
+void GasSolver::sweepU() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const auto relax = [&](int i, int j) {
+    const std::size_t P = iu(i, j);
+    const std::size_t E = iu(m_periodic_x && i == nx - 1 ? 0 : i + 1, j);
+    const std::size_t W = iu(m_periodic_x && i == 0 ? nx - 1 : i - 1, j);
+    const std::size_t N = j < ny - 1 ? iu(i, j + 1) : (m_periodic_y ? iu(i, 0) : P);
+    const std::size_t S = j > 0 ? iu(i, j - 1) : (m_periodic_y ? iu(i, ny - 1) : P);
+    m_u[P] = (m_cu.ae[P] * m_u[E] + m_cu.aw[P] * m_u[W] + m_cu.an[P] * m_u[N] + m_cu.as[P] * m_u[S] + m_cu.b[P]) /
+             m_cu.ap[P];
+  };
+  for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
+    for (int j = 0; j < ny; ++j)
+      for (int i = m_iu_lo; i < m_iu_hi; ++i) relax(i, j);
+    for (int j = ny - 1; j >= 0; --j)
+      for (int i = m_iu_hi - 1; i >= m_iu_lo; --i) relax(i, j);
+  }
+  if (m_periodic_x)
+    for (int j = 0; j < ny; ++j) m_u[iu(nx, j)] = m_u[iu(0, j)];
+}
+
+void GasSolver::sweepV() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const auto relax = [&](int i, int j) {
+    const std::size_t P = iv(i, j);
+    const std::size_t E = i < nx - 1 ? iv(i + 1, j) : (m_periodic_x ? iv(0, j) : P);
+    const std::size_t W = i > 0 ? iv(i - 1, j) : (m_periodic_x ? iv(nx - 1, j) : P);
+    const std::size_t N = j < ny ? iv(i, m_periodic_y && j == ny - 1 ? 0 : j + 1) : P;
+    const std::size_t S = j > 0 ? iv(i, j - 1) : iv(i, ny - 1);  // j = 0 is unknown only when periodic
+    m_v[P] = (m_cv.ae[P] * m_v[E] + m_cv.aw[P] * m_v[W] + m_cv.an[P] * m_v[N] + m_cv.as[P] * m_v[S] + m_cv.b[P]) /
+             m_cv.ap[P];
+  };
+  for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
+    for (int j = m_jv_lo; j < m_jv_hi; ++j)
+      for (int i = 0; i < nx; ++i) relax(i, j);
+    for (int j = m_jv_hi - 1; j >= m_jv_lo; --j)
+      for (int i = nx - 1; i >= 0; --i) relax(i, j);
+  }
+  if (m_periodic_y)
+    for (int i = 0; i < nx; ++i) m_v[iv(i, ny)] = m_v[iv(i, 0)];
+}
+
+// ---------------------------------------------------------------------------------------
+// Pressure correction.
+
+// rhs_c = −(ρ V (ε − ε_old)/Δt + Σ outflow), seed 000 Eq. (1) per cell; returns max |imbalance|.
+double GasSolver::massImbalance(double dt) {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double k = m_params.density * m_vol / dt;
+  double worst = 0.0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t c = ic(i, j);
+      const double m = k * (m_eps[c] - m_eps_old[c]) + m_gx[iu(i + 1, j)] - m_gx[iu(i, j)] + m_gy[iv(i, j + 1)] -
+                       m_gy[iv(i, j)];
+      m_rhs[c] = -m;
+      worst = std::max(worst, std::abs(m));
+      if (!std::isfinite(m)) {
+        std::ostringstream msg;
+        msg << "gas solver diverged: non-finite mass imbalance in cell (" << i << ", " << j << ") at step "
+            << m_step + 1;
+        throw std::runtime_error(msg.str());
+      }
+    }
+  }
+  return worst;
+}
+
+// u' = d (p'_L − p'_R) on unknown faces (outlet: p' = 0 on the face), p += p'.
+void GasSolver::correct() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  for (int j = 0; j < ny; ++j)
+    for (int i = m_iu_lo; i < m_iu_hi; ++i) m_u[iu(i, j)] += m_du[iu(i, j)] * (m_pc[ic(wrapX(i - 1), j)] - m_pc[ic(wrapX(i), j)]);
+  for (int j = m_jv_lo; j < m_jv_hi; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double below = m_pc[ic(i, wrapY(j - 1))];
+      const double above = j == ny ? -below : m_pc[ic(i, wrapY(j))];
+      m_v[iv(i, j)] += m_dv[iv(i, j)] * (below - above);
+    }
+  }
+  for (std::size_t c = 0; c < m_p.size(); ++c) m_p[c] += m_pc[c];
+  applyBoundaryValues();
+  computeFluxes();
+}
+
+// Velocity scale for the residual: the largest face velocity, boundary speed, or what the
+// body forces produce in one step from rest (so a quiescent start has a finite scale).
+double GasSolver::referenceVelocity(double dt) const {
+  double u_ref = 0.0;
+  for (double x : m_u) u_ref = std::max(u_ref, std::abs(x));
+  for (double x : m_v) u_ref = std::max(u_ref, std::abs(x));
+  for (const auto* b : {&m_bc.left, &m_bc.right, &m_bc.bottom, &m_bc.top}) u_ref = std::max(u_ref, std::abs(b->wall_velocity));
+  double s_max = 0.0;
+  for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::hypot(m_sx[c], m_sy[c]));
+  const double rho = m_params.density;
+  const double force = std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + s_max;
+  return std::max({u_ref, force * dt / rho, 1e-30});
+}
+
+void GasSolver::checkFinite() const {
+  for (int j = 0; j < m_grid.ny; ++j) {
+    for (int i = 0; i < m_grid.nx; ++i) {
+      if (!std::isfinite(m_u[iu(i, j)]) || !std::isfinite(m_v[iv(i, j)]) || !std::isfinite(m_p[ic(i, j)])) {
+        std::ostringstream msg;
+        msg << "gas solver diverged: non-finite velocity or pressure in cell (" << i << ", " << j << ") at step "
+            << m_step + 1;
+        throw std::runtime_error(msg.str());
+      }
+    }
+  }
+}
+
+StepReport GasSolver::advance(double dt) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  StepReport report;
+  applyBoundaryValues();
+  std::copy(m_u.begin(), m_u.end(), m_u_old.begin());
+  std::copy(m_v.begin(), m_v.end(), m_v_old.begin());
+  updatePressureSystem(dt);
+  computeFluxes();
+  const double m_ref = m_params.density * referenceVelocity(dt) * std::max(m_ax, m_ay);
+  double pressure_seconds = 0.0;
+  for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
+    updateViscosity();
+    assembleU(dt);
+    sweepU();
+    assembleV(dt);
+    sweepV();
+    applyBoundaryValues();
+    computeFluxes();
+    report.residual = massImbalance(dt) / m_ref;
+    report.iterations = k;
+    if (report.residual > 1e12) {
+      std::ostringstream msg;
+      msg << "gas solver diverged at step " << m_step + 1 << ": mass residual " << report.residual;
+      throw std::runtime_error(msg.str());
+    }
+    const auto tp = Clock::now();
+    const PressureSolveStats stats = m_pressure_solver->solve(m_rhs, m_pc, m_params.solver.pressure_tolerance);
+    pressure_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
+    report.pressure_iterations += stats.iterations;
+    correct();
+    if (report.residual <= m_params.solver.tolerance) {
+      report.converged = true;
+      break;
+    }
+  }
+  updateViscosity();
+  checkFinite();
+  std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
+  m_time += dt;
+  ++m_step;
+  report.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  report.pressure_time_share = report.wall_time > 0.0 ? pressure_seconds / report.wall_time : 0.0;
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------
+// Output and state.
+
+void GasSolver::cellVelocityX(std::span<double> out) const {
+  for (int j = 0; j < m_grid.ny; ++j)
+    for (int i = 0; i < m_grid.nx; ++i) out[ic(i, j)] = 0.5 * (m_u[iu(i, j)] + m_u[iu(i + 1, j)]);
+}
+
+void GasSolver::cellVelocityY(std::span<double> out) const {
+  for (int j = 0; j < m_grid.ny; ++j)
+    for (int i = 0; i < m_grid.nx; ++i) out[ic(i, j)] = 0.5 * (m_v[iv(i, j)] + m_v[iv(i, j + 1)]);
+}
+
+double GasSolver::strainRateAt(double x, double y) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  double s = x / m_grid.dx - 0.5, t = y / m_grid.dy - 0.5;
+  if (!m_periodic_x) s = std::clamp(s, 0.0, nx - 1.0);
+  if (!m_periodic_y) t = std::clamp(t, 0.0, ny - 1.0);
+  const double fs = std::floor(s), ft = std::floor(t), ws = s - fs, wt = t - ft;
+  const auto col = [&](int i) { return m_periodic_x ? ((i % nx) + nx) % nx : std::min(i, nx - 1); };
+  const auto row = [&](int j) { return m_periodic_y ? ((j % ny) + ny) % ny : std::min(j, ny - 1); };
+  const int i0 = col(static_cast<int>(fs)), i1 = col(static_cast<int>(fs) + 1);
+  const int j0 = row(static_cast<int>(ft)), j1 = row(static_cast<int>(ft) + 1);
+  const auto at = [&](int i, int j) { return m_strain[ic(i, j)]; };
+  return (1 - wt) * ((1 - ws) * at(i0, j0) + ws * at(i1, j0)) + wt * ((1 - ws) * at(i0, j1) + ws * at(i1, j1));
+}
+
+Eigen::Vector2d GasSolver::totalMomentum() const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const double k = m_params.density * m_vol;
+  Eigen::Vector2d m(0.0, 0.0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < (m_periodic_x ? nx : nx + 1); ++i) {
+      const double w = !m_periodic_x && (i == 0 || i == nx) ? 0.5 : 1.0;
+      m.x() += w * k * epsU(i, j) * m_u[iu(i, j)];
+    }
+  }
+  for (int j = 0; j < (m_periodic_y ? ny : ny + 1); ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double w = !m_periodic_y && (j == 0 || j == ny) ? 0.5 : 1.0;
+      m.y() += w * k * epsV(i, j) * m_v[iv(i, j)];
+    }
+  }
+  return m;
+}
+
+double GasSolver::volumeOutflow(int i, int j) const {
+  return epsU(i + 1, j) * m_u[iu(i + 1, j)] * m_ax - epsU(i, j) * m_u[iu(i, j)] * m_ax +
+         epsV(i, j + 1) * m_v[iv(i, j + 1)] * m_ay - epsV(i, j) * m_v[iv(i, j)] * m_ay;
+}
+
+void GasSolver::setState(std::span<const double> u, std::span<const double> v, std::span<const double> p) {
+  if (u.size() != m_u.size() || v.size() != m_v.size() || p.size() != m_p.size()) {
+    throw std::invalid_argument("GasSolver::setState: sizes must be (nx+1)*ny, nx*(ny+1), nx*ny");
+  }
+  std::copy(u.begin(), u.end(), m_u.begin());
+  std::copy(v.begin(), v.end(), m_v.begin());
+  std::copy(p.begin(), p.end(), m_p.begin());
+  applyBoundaryValues();
+  computeFluxes();
+  updateViscosity();
+}
+
+}  // namespace riser::gas

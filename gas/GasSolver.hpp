@@ -1,0 +1,144 @@
+#pragma once
+/// \file K-FIX-style porosity-weighted gas solver on a staggered (MAC) grid, seed 000 sec. 2.1.
+///
+/// Solves, with constant density ρ_g and porosity ε_g(x, t) given per cell,
+///   ∂(ε ρ)/∂t + ∇·(ε ρ u) = 0                                               seed 000 Eq. (1)
+///   ∂(ε ρ u)/∂t + ∇·(ε ρ u u) = −ε ∇p + ∇·(ε τ) + ε ρ g + ε b + (s − β u)   seed 000 Eq. (2)
+/// with τ from seed 000 Eq. (4) and μ_g from Eq. (5) (the subgrid model), implicit Euler in
+/// time, SIMPLEC outer iterations per step, upwind + deferred correction convection, and a
+/// pressure correction solved by a PressureSolver (FFT/DCT by default). See docs/gas.md.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/Boundaries.hpp"
+#include "core/Grid.hpp"
+#include "gas/GasField.hpp"
+#include "gas/GasParams.hpp"
+#include "gas/PressureSolver.hpp"
+#include "gas/SubgridModel.hpp"
+
+namespace riser::gas {
+
+/// What one time step did.
+struct StepReport {
+  int iterations = 0;              ///< SIMPLEC outer iterations
+  double residual = 0.0;           ///< max cell mass imbalance before the last correction / (ρ u_ref A)
+  bool converged = false;          ///< residual ≤ tolerance within max_iterations
+  int pressure_iterations = 0;     ///< pressure-solver iterations summed over the step (1 per direct solve)
+  double pressure_time_share = 0.0;  ///< fraction of the step's wall time spent in the pressure solver
+  double wall_time = 0.0;          ///< s
+};
+
+/// The gas phase: state, boundary conditions, one implicit SIMPLEC step at a time.
+class GasSolver {
+ public:
+  /// Sets up arrays, models and the pressure solver (FFT plans are made here, once).
+  GasSolver(const core::Grid& grid, const core::Boundaries& boundaries, const GasParams& params);
+  ~GasSolver();
+  GasSolver(const GasSolver&) = delete;
+  GasSolver& operator=(const GasSolver&) = delete;
+
+  /// Read-only view of the current state (valid while the solver lives).
+  GasFieldView view() const;
+
+  /// Porosity ε_g per cell (nx*ny) at the end of the coming step; the step's continuity
+  /// equation includes (ε − ε_previous)/Δt.
+  void setPorosity(std::span<const double> eps_g);
+  /// Interphase coupling per cell: force per unit volume on the gas f = s − β u_g, with
+  /// β ≥ 0 (kg m^-3 s^-1, implicit) and s (N/m^3, explicit); face values are the mean of the
+  /// two cells sharing the face. Stays in effect until set again.
+  void setInterphaseCoupling(std::span<const double> beta, std::span<const double> source_x,
+                             std::span<const double> source_y);
+
+  /// One implicit step of length dt; throws std::runtime_error (cell, step) on NaN or divergence.
+  StepReport advance(double dt);
+  /// One step of the configured time step.
+  StepReport advance() { return advance(m_params.time_step); }
+
+  /// Interstitial x-velocity at cell centres (mean of the two faces), nx*ny.
+  void cellVelocityX(std::span<double> out) const;
+  /// Interstitial y-velocity at cell centres, nx*ny.
+  void cellVelocityY(std::span<double> out) const;
+  /// Pressure at cell centres, Pa.
+  std::span<const double> pressure() const { return m_p; }
+  /// Effective viscosity μ_lam + μ_t per cell, Pa s (of the last iteration).
+  std::span<const double> effectiveViscosity() const { return m_mu; }
+  /// Strain-rate magnitude |S| = √(2 S:S) per cell, 1/s.
+  std::span<const double> strainRate() const { return m_strain; }
+  /// |S| at a point, bilinear between cell centres, 1/s.
+  double strainRateAt(double x, double y) const;
+  /// Total gas momentum Σ ρ ε_f u_f V_f, kg m/s (boundary faces count half).
+  Eigen::Vector2d totalMomentum() const;
+  /// Net mass outflow of a cell divided by ρ: Σ_faces ε_f u_f·n A_f, m^3/s (continuity check).
+  double volumeOutflow(int i, int j) const;
+
+  /// State access for checkpoint/restore and initial fields: u on x-faces, v on y-faces, p.
+  std::span<const double> u() const { return m_u; }
+  std::span<const double> v() const { return m_v; }
+  /// Replaces the state; boundary faces are then reset from the boundary conditions and the
+  /// diagnostics (|S|, μ_eff) recomputed.
+  void setState(std::span<const double> u, std::span<const double> v, std::span<const double> p);
+
+  double time() const { return m_time; }
+  long step() const { return m_step; }
+  const GasParams& params() const { return m_params; }
+  const core::Grid& grid() const { return m_grid; }
+
+ private:
+  struct Coefficients {  // one linear equation per face: aP φ = Σ a_nb φ_nb + b
+    std::vector<double> ap, ae, aw, an, as, b;
+    void resize(std::size_t n);
+  };
+  std::size_t iu(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx + 1) * j; }
+  std::size_t iv(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx) * j; }
+  std::size_t ic(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx) * j; }
+  int wrapX(int i) const { return m_periodic_x ? (i + m_grid.nx) % m_grid.nx : i; }
+  int wrapY(int j) const { return m_periodic_y ? (j + m_grid.ny) % m_grid.ny : j; }
+  double epsU(int i, int j) const;   // porosity at x-face
+  double epsV(int i, int j) const;   // porosity at y-face
+  double epsOldU(int i, int j) const;
+  double epsOldV(int i, int j) const;
+  double cornerEpsMu(int i, int j) const;  // ε μ at the corner (i dx, j dy)
+  double uAt(int i, int j) const;    // u with ghost rows (tangential BCs) and linear extrapolation in x
+  double vAt(int i, int j) const;
+
+  void applyBoundaryValues();
+  void computeFluxes();
+  void updateViscosity();
+  void updatePressureSystem(double dt);
+  void assembleU(double dt);
+  void assembleV(double dt);
+  void sweepU();
+  void sweepV();
+  double massImbalance(double dt);     // fills m_rhs, returns max |imbalance|
+  void correct();
+  double referenceVelocity(double dt) const;
+  void checkFinite() const;
+
+  core::Grid m_grid;
+  core::Boundaries m_bc;
+  GasParams m_params;
+  bool m_periodic_x, m_periodic_y, m_outlet;
+  int m_iu_lo, m_iu_hi, m_jv_lo, m_jv_hi;  // ranges of unknown faces [lo, hi)
+  double m_ax, m_ay, m_vol;                // x-face area, y-face area, cell volume
+  std::unique_ptr<SubgridModel> m_subgrid;
+  std::unique_ptr<PressureSolver> m_pressure_solver;
+  PressureSystem m_system;
+  bool m_coefficients_dirty = true;
+  double m_coefficients_dt = -1.0;
+
+  std::vector<double> m_u, m_v, m_p, m_eps, m_eps_old, m_u_old, m_v_old;
+  std::vector<double> m_mu, m_strain, m_beta, m_sx, m_sy;
+  std::vector<double> m_gx, m_gy;    // mass fluxes through x- and y-faces, kg/s
+  std::vector<double> m_du, m_dv;    // SIMPLEC velocity-correction coefficients
+  std::vector<double> m_rhs, m_pc;   // pressure-correction rhs and solution
+  Coefficients m_cu, m_cv;
+  double m_time = 0.0;
+  long m_step = 0;
+};
+
+}  // namespace riser::gas
