@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -50,7 +52,11 @@ struct SyntheticRun {
     {
       h5::Handle config = h5::group(f, "config");
       std::string resolved = "run:\n  end_time: 1\n";
-      if (!std::isnan(time_step)) resolved += "particles:\n  time_step: " + std::to_string(time_step) + "\n";
+      if (!std::isnan(time_step)) {
+        std::ostringstream t;
+        t << std::setprecision(17) << time_step;
+        resolved += "particles:\n  time_step: " + t.str() + "\n";
+      }
       h5::setAttribute(config.id(), "resolved", std::string_view(resolved));
     }
     std::vector<double> xs, ys, xf, yf;
