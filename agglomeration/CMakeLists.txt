@@ -1,9 +1,11 @@
 # agglomeration: collision-outcome rules, cohesive force laws, Hamaker constant, Bo_G / Ag,
 # agglomerate tracking. Depends only on core (CONVENTIONS.md, pattern 15). See README.md.
 add_library(riser_agglomeration
+  AgglomerateTracker.cpp
   CapillaryBridge.cpp
   CohesionParams.cpp
   CollisionRules.cpp
+  DimensionlessGroups.cpp
   EnergyCriterion.cpp
   ForceLaws.cpp
   Hamaker.cpp

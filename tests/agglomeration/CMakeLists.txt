@@ -1,11 +1,13 @@
 riser_add_test(agglomeration_tests
   SOURCES
     test_collision_contract.cpp
+    test_dimensionless.cpp
     test_energy_criterion.cpp
     test_force_laws.cpp
     test_hamaker.cpp
     test_inelastic_rebound.cpp
     test_iwadate_horio.cpp
+    test_tracker.cpp
   LIBS riser_agglomeration
   LABELS agglomeration
   TIMEOUT 120)

@@ -1,0 +1,208 @@
+#include "agglomeration/AgglomerateTracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/Config.hpp"
+
+namespace riser::agglomeration {
+
+TrackingParams TrackingParams::fromYaml(const core::Node& agglomeration_section) {
+  const core::Node s = agglomeration_section.child("tracking");
+  TrackingParams p;
+  p.enabled = s.flag("enabled", p.enabled, "record agglomerate bonds (parcel ids)");
+  p.move_as_one_body = s.flag("move_as_one_body", p.move_as_one_body,
+                              "bonded parcels move as one body with combined mass and fractal diameter");
+  p.fractal_dimension = s.number("fractal_dimension", p.fractal_dimension, core::Range{1.0, 3.0, false, false},
+                                 "D_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.8)");
+  p.fractal_prefactor = s.number("fractal_prefactor", p.fractal_prefactor, core::Range::positive(),
+                                 "k_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.3)");
+  return p;
+}
+
+AgglomerateBody fractalBody(const TrackingParams& p, double d, double m, std::size_t n) {
+  if (n <= 1) return {m, d};
+  const double count = static_cast<double>(n);
+  // n = k_f (R_g/a)^{D_f}  =>  2 R_g = d (n/k_f)^{1/D_f}  (Sorensen 2001, Eq. 1)
+  return {count * m, d * std::pow(count / p.fractal_prefactor, 1.0 / p.fractal_dimension)};
+}
+
+AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
+  const auto it = m_index.find(id);
+  if (it != m_index.end()) return it->second;
+  Slot s;
+  if (!m_free.empty()) {
+    s = m_free.back();
+    m_free.pop_back();
+  } else {
+    s = static_cast<Slot>(m_id.size());
+    m_id.push_back(id);
+    m_live.push_back(true);
+    m_bonds.emplace_back();
+    m_parent.push_back(s);
+    m_size.push_back(1);
+    m_min_id.push_back(id);
+  }
+  m_id[s] = id;
+  m_live[s] = true;
+  m_parent[s] = s;
+  m_size[s] = 1;
+  m_min_id[s] = id;
+  m_index.emplace(id, s);
+  return s;
+}
+
+const AgglomerateTracker::Slot* AgglomerateTracker::findSlot(ParcelId id) const {
+  const auto it = m_index.find(id);
+  return it == m_index.end() ? nullptr : &it->second;
+}
+
+void AgglomerateTracker::addParcel(ParcelId id) { slotOf(id); }
+
+void AgglomerateTracker::release(ParcelId id) {
+  const Slot* found = findSlot(id);
+  if (found == nullptr || m_bonds[*found].empty()) return;
+  const Slot s = *found;
+  for (const Slot partner : m_bonds[s]) {
+    auto& list = m_bonds[partner];
+    list.erase(std::find(list.begin(), list.end(), s));
+    --m_bond_count;
+  }
+  m_bonds[s].clear();  // keeps capacity: steady state allocates nothing
+  m_stale = true;
+}
+
+void AgglomerateTracker::removeParcel(ParcelId id) {
+  const Slot* found = findSlot(id);
+  if (found == nullptr) return;
+  const Slot s = *found;
+  release(id);
+  m_live[s] = false;
+  m_index.erase(id);
+  m_free.push_back(s);
+  // No stale mark needed: a parcel without bonds is its own singleton root once release()
+  // has marked any component it belonged to stale.
+}
+
+void AgglomerateTracker::bond(ParcelId a, ParcelId b) {
+  if (a == b) return;
+  const Slot sa = slotOf(a);
+  const Slot sb = slotOf(b);
+  auto& la = m_bonds[sa];
+  if (std::find(la.begin(), la.end(), sb) != la.end()) return;
+  la.push_back(sb);
+  m_bonds[sb].push_back(sa);
+  ++m_bond_count;
+  if (!m_stale) unite(sa, sb);  // a stale structure is rebuilt from the lists anyway
+}
+
+void AgglomerateTracker::recordCollision(ParcelId a, ParcelId b, Outcome outcome) {
+  if (outcome == Outcome::Agglomerate) {
+    bond(a, b);  // rule 1
+    return;
+  }
+  addParcel(a);
+  addParcel(b);
+  release(a);  // rule 2
+  release(b);
+}
+
+AgglomerateTracker::Slot AgglomerateTracker::findRoot(Slot s) const {
+  while (m_parent[s] != s) {
+    m_parent[s] = m_parent[m_parent[s]];  // path halving
+    s = m_parent[s];
+  }
+  return s;
+}
+
+void AgglomerateTracker::unite(Slot a, Slot b) const {
+  Slot ra = findRoot(a);
+  Slot rb = findRoot(b);
+  if (ra == rb) return;
+  if (m_size[ra] < m_size[rb]) std::swap(ra, rb);  // union by size
+  m_parent[rb] = ra;
+  m_size[ra] += m_size[rb];
+  m_min_id[ra] = std::min(m_min_id[ra], m_min_id[rb]);
+}
+
+void AgglomerateTracker::rebuild() const {
+  for (Slot s = 0; s < m_parent.size(); ++s) {
+    m_parent[s] = s;
+    m_size[s] = 1;
+    m_min_id[s] = m_id[s];
+  }
+  for (Slot s = 0; s < m_parent.size(); ++s) {
+    if (!m_live[s]) continue;
+    for (const Slot t : m_bonds[s])
+      if (s < t) unite(s, t);
+  }
+  m_stale = false;
+}
+
+AgglomerateTracker::Slot AgglomerateTracker::root(Slot s) const {
+  if (m_stale) rebuild();
+  return findRoot(s);
+}
+
+std::int64_t AgglomerateTracker::agglomerateId(ParcelId id) const {
+  const Slot* s = findSlot(id);
+  if (s == nullptr) return -1;
+  const Slot r = root(*s);
+  return m_size[r] > 1 ? m_min_id[r] : -1;
+}
+
+std::size_t AgglomerateTracker::agglomerateSize(ParcelId id) const {
+  const Slot* s = findSlot(id);
+  return s == nullptr ? 0 : m_size[root(*s)];
+}
+
+std::vector<std::size_t> AgglomerateTracker::sizeHistogram() const {
+  if (m_stale) rebuild();
+  std::vector<std::size_t> hist;
+  for (Slot s = 0; s < m_parent.size(); ++s) {
+    if (!m_live[s] || findRoot(s) != s) continue;
+    const std::size_t a = m_size[s];
+    if (hist.size() <= a) hist.resize(a + 1, 0);
+    ++hist[a];
+  }
+  return hist;
+}
+
+std::vector<double> AgglomerateTracker::sizeDistribution() const {
+  const std::vector<std::size_t> hist = sizeHistogram();
+  std::vector<double> p(hist.size(), 0.0);
+  const double n_p = static_cast<double>(parcelCount());
+  for (std::size_t a = 1; a < hist.size(); ++a) p[a] = static_cast<double>(a * hist[a]) / n_p;  // seed 002 Eq. (22)
+  return p;
+}
+
+double AgglomerateTracker::agglomeratedFraction() const {
+  if (parcelCount() == 0) return 0.0;
+  const std::vector<std::size_t> hist = sizeHistogram();
+  const std::size_t singles = hist.size() > 1 ? hist[1] : 0;
+  return static_cast<double>(parcelCount() - singles) / static_cast<double>(parcelCount());
+}
+
+std::size_t AgglomerateTracker::largestAgglomerate() const {
+  const std::vector<std::size_t> hist = sizeHistogram();
+  return hist.empty() ? 0 : hist.size() - 1;
+}
+
+std::size_t AgglomerateTracker::agglomerateCount() const {
+  const std::vector<std::size_t> hist = sizeHistogram();
+  std::size_t n = 0;
+  for (std::size_t a = 2; a < hist.size(); ++a) n += hist[a];
+  return n;
+}
+
+double AgglomerateTracker::meanAgglomerateSize() const {
+  const std::vector<std::size_t> hist = sizeHistogram();
+  std::size_t clusters = 0, members = 0;
+  for (std::size_t a = 2; a < hist.size(); ++a) {
+    clusters += hist[a];
+    members += a * hist[a];
+  }
+  return clusters == 0 ? 0.0 : static_cast<double>(members) / static_cast<double>(clusters);
+}
+
+}  // namespace riser::agglomeration

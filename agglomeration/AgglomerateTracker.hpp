@@ -1,0 +1,111 @@
+#pragma once
+/// \file Which parcels form agglomerates: bonds recorded by agglomerating collisions, broken by
+/// rebounds, with union-find membership (amortised O(alpha(N)) per bond or query).
+///
+/// Rules (docs/agglomeration.md, "Tracking"):
+///  1. An agglomerating collision of parcels a, b records the bond a-b.
+///  2. A rebounding collision breaks every bond of both colliding parcels: in seed 000's model
+///     an agglomerate is parcels moving with a common velocity, and a rebound gives the
+///     parcel a velocity of its own, i.e. it has separated from its partners.
+///  3. A parcel that leaves the domain (removeParcel) takes its bonds with it.
+/// Membership is the connected components of the bond graph. Adding a bond unites two
+/// components in place; breaking bonds only marks the union-find stale, and the next query
+/// rebuilds it from the bond lists in O(B alpha(N)).
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "agglomeration/CollisionRule.hpp"
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::agglomeration {
+
+/// Parcel identity as used by dsmc/ (stable over the parcel's life).
+using ParcelId = std::int64_t;
+
+/// The `agglomeration.tracking` section.
+struct TrackingParams {
+  bool enabled = true;               ///< record bonds at all
+  bool move_as_one_body = false;     ///< bonded parcels move as one body (used by dsmc/)
+  double fractal_dimension = 1.8;    ///< D_f (DLCA, Sorensen 2001)
+  double fractal_prefactor = 1.3;    ///< k_f (DLCA, Sorensen 2001)
+  /// Reads `tracking: {enabled, move_as_one_body, fractal_dimension, fractal_prefactor}`
+  /// from the agglomeration section.
+  static TrackingParams fromYaml(const core::Node& agglomeration_section);
+};
+
+/// Mass and diameter of an agglomerate of n primaries moving as one body.
+struct AgglomerateBody {
+  double mass = 0.0;      ///< n m_1, kg
+  double diameter = 0.0;  ///< d_eff, m
+};
+
+/// d_eff = d (n/k_f)^{1/D_f}, the gyration diameter from the fractal scaling
+/// n = k_f (R_g/a)^{D_f} (Forrest & Witten 1979; Sorensen, Aerosol Sci. Technol. 35 (2001) 648),
+/// and d for n = 1. Mass n m_1. The caller decides when to use it (move_as_one_body).
+AgglomerateBody fractalBody(const TrackingParams& params, double primary_diameter, double primary_mass, std::size_t n);
+
+/// Bond graph of parcels with union-find membership.
+class AgglomerateTracker {
+ public:
+  /// Registers a (single) parcel; a no-op if it is known. Collisions register unknown ids too.
+  void addParcel(ParcelId id);
+  /// The parcel leaves the domain: its bonds break and it is forgotten.
+  void removeParcel(ParcelId id);
+  /// Applies rules 1 and 2 to one accepted collision.
+  void recordCollision(ParcelId a, ParcelId b, Outcome outcome);
+  /// Records the bond a-b (rule 1); duplicate bonds are ignored.
+  void bond(ParcelId a, ParcelId b);
+  /// Breaks every bond of the parcel (rule 2).
+  void release(ParcelId id);
+
+  /// Agglomerate id of the parcel: the smallest parcel id in its agglomerate (independent of
+  /// the order bonds were made), or -1 for a single parcel or an unknown id.
+  std::int64_t agglomerateId(ParcelId id) const;
+  /// Number of parcels in the parcel's agglomerate (1 when single).
+  std::size_t agglomerateSize(ParcelId id) const;
+  /// P(A) = A N_a(A) / N_p for A = 0 .. A_m (index A; P(0) = 0): the fraction of parcels in
+  /// agglomerates of size A (seed 002 Eq. 22, per size). Sums to 1.
+  std::vector<double> sizeDistribution() const;
+  /// eta = parcels in agglomerates (A >= 2) / all parcels (seed 002 "agglomeration rate",
+  /// seed 004 N_agg/N_tot).
+  double agglomeratedFraction() const;
+  /// A_m, the largest agglomerate size (1 when nothing is bonded, 0 when empty).
+  std::size_t largestAgglomerate() const;
+  /// Mean size of the agglomerates with A >= 2 (0 if there are none).
+  double meanAgglomerateSize() const;
+  /// Number of agglomerates with A >= 2.
+  std::size_t agglomerateCount() const;
+  std::size_t parcelCount() const { return m_index.size(); }
+  std::size_t bondCount() const { return m_bond_count; }
+
+ private:
+  using Slot = std::uint32_t;
+  Slot slotOf(ParcelId id);             ///< registers when unknown
+  const Slot* findSlot(ParcelId id) const;
+  Slot root(Slot s) const;              ///< find with path halving; rebuilds if stale
+  Slot findRoot(Slot s) const;
+  void unite(Slot a, Slot b) const;
+  void rebuild() const;
+  /// Histogram N_a(A) of component sizes over live parcels.
+  std::vector<std::size_t> sizeHistogram() const;
+
+  std::unordered_map<ParcelId, Slot> m_index;
+  std::vector<ParcelId> m_id;                 ///< per slot
+  std::vector<bool> m_live;                   ///< per slot
+  std::vector<std::vector<Slot>> m_bonds;     ///< per slot: bonded partners (capacity reused)
+  std::vector<Slot> m_free;                   ///< recycled slots
+  std::size_t m_bond_count = 0;
+  // Union-find over slots; mutable because queries compress paths and rebuild lazily.
+  mutable std::vector<Slot> m_parent;
+  mutable std::vector<std::uint32_t> m_size;  ///< component size at roots
+  mutable std::vector<ParcelId> m_min_id;     ///< smallest member id at roots
+  mutable bool m_stale = false;
+};
+
+}  // namespace riser::agglomeration

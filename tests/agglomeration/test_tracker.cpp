@@ -1,0 +1,156 @@
+// AgglomerateTracker on hand-built bond graphs, and against a brute-force breadth-first
+// search over random bond/break/remove sequences; the fractal body model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <queue>
+#include <random>
+#include <set>
+
+#include "agglomeration/AgglomerateTracker.hpp"
+#include "core/Config.hpp"
+
+using namespace riser;
+using namespace riser::agglomeration;
+
+namespace {
+// Chain 1-2-3, pair 10-11, singles 20, 21, 22: N_p = 8, sizes {3, 2, 1, 1, 1}.
+AgglomerateTracker handBuilt() {
+  AgglomerateTracker t;
+  for (ParcelId id : {20, 21, 22}) t.addParcel(id);
+  t.recordCollision(1, 2, Outcome::Agglomerate);
+  t.recordCollision(3, 2, Outcome::Agglomerate);
+  t.recordCollision(11, 10, Outcome::Agglomerate);
+  t.recordCollision(11, 10, Outcome::Agglomerate);  // duplicate bond: ignored
+  return t;
+}
+}  // namespace
+
+TEST(AgglomerateTracker, HandBuiltGraphMembershipAndDistribution) {
+  const AgglomerateTracker t = handBuilt();
+  EXPECT_EQ(t.parcelCount(), 8u);
+  EXPECT_EQ(t.bondCount(), 3u);
+  EXPECT_EQ(t.agglomerateId(3), 1);
+  EXPECT_EQ(t.agglomerateId(2), 1);
+  EXPECT_EQ(t.agglomerateId(11), 10);
+  EXPECT_EQ(t.agglomerateId(20), -1);
+  EXPECT_EQ(t.agglomerateId(999), -1);
+  EXPECT_EQ(t.agglomerateSize(1), 3u);
+  const std::vector<double> p = t.sizeDistribution();  // seed 002 Eq. (22) per size: A N_a(A)/N_p
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_DOUBLE_EQ(p[1], 3.0 / 8.0);
+  EXPECT_DOUBLE_EQ(p[2], 2.0 / 8.0);
+  EXPECT_DOUBLE_EQ(p[3], 3.0 / 8.0);
+  EXPECT_DOUBLE_EQ(t.agglomeratedFraction(), 5.0 / 8.0);
+  EXPECT_EQ(t.largestAgglomerate(), 3u);
+  EXPECT_EQ(t.agglomerateCount(), 2u);
+  EXPECT_DOUBLE_EQ(t.meanAgglomerateSize(), 2.5);
+}
+
+TEST(AgglomerateTracker, ReboundBreaksTheBondsOfBothColliders) {
+  AgglomerateTracker t = handBuilt();
+  t.recordCollision(2, 20, Outcome::Rebound);  // the chain's middle parcel separates
+  EXPECT_EQ(t.agglomerateId(1), -1);
+  EXPECT_EQ(t.agglomerateId(3), -1);
+  EXPECT_EQ(t.agglomerateId(10), 10);
+  EXPECT_DOUBLE_EQ(t.agglomeratedFraction(), 2.0 / 8.0);
+  EXPECT_EQ(t.bondCount(), 1u);
+}
+
+TEST(AgglomerateTracker, CycleSurvivesLosingOneMember) {
+  AgglomerateTracker t;
+  t.bond(1, 2);
+  t.bond(2, 3);
+  t.bond(3, 1);
+  t.release(2);
+  EXPECT_EQ(t.agglomerateId(3), 1);
+  EXPECT_EQ(t.agglomerateSize(3), 2u);
+  EXPECT_EQ(t.agglomerateId(2), -1);
+}
+
+TEST(AgglomerateTracker, RemovedParcelTakesItsBondsAndIdIsOrderIndependent) {
+  AgglomerateTracker t = handBuilt();
+  t.removeParcel(10);
+  EXPECT_EQ(t.parcelCount(), 7u);
+  EXPECT_EQ(t.agglomerateId(11), -1);
+  t.bond(5, 4);
+  t.bond(4, 3);  // joins the chain 1-2-3
+  EXPECT_EQ(t.agglomerateId(5), 1);
+  EXPECT_EQ(t.largestAgglomerate(), 5u);
+  t.bond(10, 11);  // re-entering id (recycled slot)
+  EXPECT_EQ(t.agglomerateId(11), 10);
+}
+
+TEST(AgglomerateTracker, MatchesBreadthFirstSearchOnRandomSequences) {
+  // Independent reference: an edge set and a BFS labelling by smallest member id.
+  std::mt19937_64 gen(7);
+  const int n = 300;
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  AgglomerateTracker t;
+  std::set<ParcelId> alive;
+  std::map<ParcelId, std::set<ParcelId>> edges;
+  for (int i = 0; i < n; ++i) t.addParcel(i), alive.insert(i);
+  auto cut = [&](ParcelId a) {
+    for (ParcelId b : edges[a]) edges[b].erase(a);
+    edges[a].clear();
+  };
+  for (int round = 0; round < 40; ++round) {
+    for (int k = 0; k < 200; ++k) {
+      const ParcelId a = pick(gen), b = pick(gen);
+      const double r = u(gen);
+      if (r < 0.02) {
+        t.removeParcel(a), cut(a), alive.erase(a);
+      } else if (r < 0.04) {
+        t.addParcel(a), alive.insert(a);
+      } else if (a != b) {
+        const bool stick = r < 0.75;
+        t.recordCollision(a, b, stick ? Outcome::Agglomerate : Outcome::Rebound);
+        alive.insert(a), alive.insert(b);
+        if (stick) edges[a].insert(b), edges[b].insert(a);
+        else cut(a), cut(b);
+      }
+    }
+    std::map<ParcelId, ParcelId> label;
+    std::map<ParcelId, std::size_t> size;
+    for (ParcelId s : alive) {
+      if (label.count(s)) continue;
+      std::vector<ParcelId> comp{s};
+      std::queue<ParcelId> q;
+      q.push(s);
+      label[s] = s;
+      while (!q.empty()) {
+        const ParcelId v = q.front();
+        q.pop();
+        for (ParcelId w : edges[v])
+          if (!label.count(w)) label[w] = s, comp.push_back(w), q.push(w);
+      }
+      for (ParcelId v : comp) size[v] = comp.size();
+    }
+    ASSERT_EQ(t.parcelCount(), alive.size());
+    std::size_t in_agg = 0;
+    for (ParcelId s : alive) {
+      ASSERT_EQ(t.agglomerateId(s), size[s] > 1 ? label[s] : -1) << "round " << round << " parcel " << s;
+      in_agg += size[s] > 1;
+    }
+    ASSERT_DOUBLE_EQ(t.agglomeratedFraction(), double(in_agg) / double(alive.size()));
+  }
+}
+
+TEST(FractalBody, GyrationDiameterScaling) {
+  TrackingParams p;  // D_f = 1.8, k_f = 1.3
+  const double d = 1e-6, m = 1e-15;
+  EXPECT_EQ(fractalBody(p, d, m, 1).diameter, d);
+  EXPECT_NEAR(fractalBody(p, d, m, 100).diameter, d * std::pow(100 / 1.3, 1 / 1.8), 1e-20);
+  // Doubling the diameter needs 2^{D_f} times the primaries.
+  const auto b1 = fractalBody(p, d, m, 10);
+  const double n2 = 10 * std::pow(2.0, 1.8);
+  const double d2 = d * std::pow(n2 / 1.3, 1 / 1.8);
+  EXPECT_NEAR(d2 / b1.diameter, 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(b1.mass, 10 * m);
+  auto cfg = core::Config::fromString("agglomeration: {tracking: {move_as_one_body: true, fractal_dimension: 2.5}}\n");
+  const TrackingParams q = TrackingParams::fromYaml(cfg.root().child("agglomeration"));
+  EXPECT_TRUE(q.move_as_one_body);
+  EXPECT_DOUBLE_EQ(q.fractal_dimension, 2.5);
+}
