@@ -11,3 +11,10 @@ riser_add_test(agglomeration_tests
   LIBS riser_agglomeration
   LABELS agglomeration
   TIMEOUT 120)
+
+# Benchmark (bench/ is outside this module's area): built when Google Benchmark is found.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(agglomeration_bench bench_agglomeration.cpp)
+  target_link_libraries(agglomeration_bench PRIVATE riser_agglomeration benchmark::benchmark riser_warnings)
+endif()
