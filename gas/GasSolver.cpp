@@ -83,6 +83,8 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   const std::size_t nc = grid.cells();
   m_u.assign(nu, 0.0);
   m_v.assign(nv, 0.0);
+  m_u_old.assign(nu, 0.0);
+  m_v_old.assign(nv, 0.0);
   m_p.assign(nc, 0.0);
   m_eps.assign(nc, 1.0);
   m_eps_old.assign(nc, 1.0);
