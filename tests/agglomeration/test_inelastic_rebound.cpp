@@ -64,6 +64,9 @@ TEST(CollisionRuleFactory, BuildsNamedRuleAndRejectsUnknownNames) {
   ASSERT_NE(rule, nullptr);
   EXPECT_EQ(rule->name(), "none");
 
+  auto absent = core::Config::fromString("run: {}\n");  // no section: the seed 000 base case
+  EXPECT_EQ(makeCollisionRule(absent.root().child("agglomeration"), cohesion, material)->name(), "iwadate_horio");
+
   auto bad = core::Config::fromString("agglomeration: {model: sticky}\n");
   EXPECT_THROW(makeCollisionRule(bad.root().child("agglomeration"), cohesion, material), core::ConfigError);
 }
