@@ -1,5 +1,7 @@
 #include "postproc/Profiles.hpp"
 
+#include <algorithm>
+
 namespace riser::postproc {
 
 void TimeAverages::reset(std::size_t cells) {
@@ -26,12 +28,21 @@ void ProfileAnalysis::begin(int /*pass*/, const RunInfo& info) {
   }
   m_traces.clear();
   m_traces.reserve(info.times.size() * m_trace_cells.size());
+  const std::size_t frames = info.times.size(), kept = std::min<std::size_t>(6, frames);
+  m_snapshot_frames.clear();
+  for (std::size_t k = 0; k < kept; ++k) m_snapshot_frames.push_back(kept > 1 ? k * (frames - 1) / (kept - 1) : 0);
+  m_snapshots.clear();
+  m_snapshot_times.clear();
 }
 
 void ProfileAnalysis::frame(int /*pass*/, const FieldFrame& frame) {
   const auto eps = frame[Field::SolidsFraction];
   m_avg.add(eps, frame[Field::SolidsVelocityX], frame[Field::SolidsVelocityY]);
   for (std::size_t c : m_trace_cells) m_traces.push_back(eps[c]);
+  if (std::find(m_snapshot_frames.begin(), m_snapshot_frames.end(), frame.index) != m_snapshot_frames.end()) {
+    m_snapshots.insert(m_snapshots.end(), eps.begin(), eps.end());
+    m_snapshot_times.push_back(frame.time);
+  }
 }
 
 void ProfileAnalysis::finish(const RunInfo& info, PostOutput& out) {
@@ -47,6 +58,8 @@ void ProfileAnalysis::finish(const RunInfo& info, PostOutput& out) {
   out.array("profiles/solids_fraction_map", eps, dims, "1");
   out.array("profiles/solids_velocity_x_map", ux, dims, "m/s");
   out.array("profiles/solids_velocity_y_map", uy, dims, "m/s");
+  out.array("profiles/snapshots", m_snapshots, {m_snapshot_times.size(), dims[0], dims[1]}, "1");
+  out.array("profiles/snapshot_times", m_snapshot_times, {m_snapshot_times.size()}, "s");
 
   // Lateral profiles at each height (seed 000 Figs. 4–5).
   for (std::size_t h = 0; h < info.profile_rows.size(); ++h) {

@@ -3,6 +3,8 @@
 /// the solids-mass-weighted (Favre) velocities ⟨ε_s v⟩/⟨ε_s⟩, lateral profiles at chosen
 /// heights, the width-averaged axial profile, and instantaneous ε_s traces at the probes.
 ///
+/// Six evenly spaced ε_s frames are kept as snapshots (seed 000 Fig. 2).
+///
 /// Favre averaging is used because the cell velocity is a parcel mean that is 0 in empty
 /// cells: a plain time mean would mix "no parcels" with "parcels at rest".
 
@@ -40,6 +42,8 @@ class ProfileAnalysis : public Analysis {
   TimeAverages m_avg;
   std::vector<std::size_t> m_trace_cells;  ///< probe column x profile row, probe-major
   std::vector<double> m_traces;            ///< [frame][trace]
+  std::vector<std::size_t> m_snapshot_frames;  ///< window frames kept as ε_s snapshots (Fig. 2)
+  std::vector<double> m_snapshots, m_snapshot_times;
 };
 
 }  // namespace riser::postproc

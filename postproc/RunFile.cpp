@@ -31,6 +31,24 @@ std::vector<hsize_t> extent(hid_t loc, const std::string& path) {
   return dims;
 }
 
+/// String attribute, fixed or variable length in any character set. core::h5::stringAttribute
+/// converts variable-length strings to ASCII, which HDF5 refuses for UTF-8 ones (as written
+/// by h5py); reading with the stored character set works for both.
+std::string textAttribute(hid_t loc, const std::string& path, const std::string& name) {
+  h5::Handle attr(H5Aopen_by_name(loc, path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid()) throw h5::Error("HDF5: cannot open attribute " + name);
+  h5::Handle type(H5Aget_type(attr.id()));
+  if (H5Tis_variable_str(type.id()) <= 0) return h5::stringAttribute(loc, path, name);
+  h5::Handle mem(H5Tcopy(H5T_C_S1));
+  H5Tset_size(mem.id(), H5T_VARIABLE);
+  H5Tset_cset(mem.id(), H5Tget_cset(type.id()));
+  char* text = nullptr;
+  if (H5Aread(attr.id(), mem.id(), &text) < 0) throw h5::Error("HDF5: cannot read attribute " + name);
+  std::string out = text ? text : "";
+  H5free_memory(text);
+  return out;
+}
+
 double attributeOr(hid_t loc, const std::string& path, const std::string& name, double def) {
   return h5::hasAttribute(loc, path, name) ? h5::numberAttribute(loc, path, name) : def;
 }
@@ -39,7 +57,7 @@ double attributeOr(hid_t loc, const std::string& path, const std::string& name, 
 double timeStepFromConfig(hid_t file) {
   if (!h5::hasAttribute(file, "config", "resolved")) return std::numeric_limits<double>::quiet_NaN();
   try {
-    const core::Config config = core::Config::fromString(h5::stringAttribute(file, "config", "resolved"), "/config/resolved");
+    const core::Config config = core::Config::fromString(textAttribute(file, "config", "resolved"), "/config/resolved");
     const core::Node particles = config.root().child("particles");
     if (particles.has("time_step")) return particles.quantity("time_step", "s", core::Range::positive());
   } catch (const std::exception&) {
@@ -69,7 +87,7 @@ RunFile::RunFile(const std::string& path) : m_path(path) {
   m_file = h5::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id()));
   if (!m_file.valid()) throw h5::Error("HDF5: cannot open '" + path + "' for reading");
   const hid_t f = m_file.id();
-  if (h5::hasAttribute(f, ".", "status")) m_status = h5::stringAttribute(f, ".", "status");
+  if (h5::hasAttribute(f, ".", "status")) m_status = textAttribute(f, ".", "status");
   m_incomplete = path.ends_with(".partial") || m_status != "completed";
   readGrid();
   readParticles();

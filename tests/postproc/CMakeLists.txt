@@ -10,3 +10,5 @@ riser_add_test(test_postproc_spectra SOURCES test_spectra.cpp
                LIBS riser_postproc LABELS postproc TIMEOUT 120)
 riser_add_test(test_postproc_runpost SOURCES test_runpost.cpp
                LIBS riser_postproc LABELS postproc TIMEOUT 300)
+riser_add_test(test_postproc_figures SOURCES test_figures.cpp
+               LIBS riser_postproc LABELS postproc TIMEOUT 300)
