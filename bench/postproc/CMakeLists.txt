@@ -1,0 +1,1 @@
+riser_add_bench(bench_postproc SOURCES bench_postproc.cpp LIBS riser_postproc)
