@@ -7,6 +7,7 @@ riser_add_test(agglomeration_tests
     test_hamaker.cpp
     test_inelastic_rebound.cpp
     test_iwadate_horio.cpp
+    test_sticking_fraction.cpp
     test_tracker.cpp
   LIBS riser_agglomeration
   LABELS agglomeration
