@@ -456,17 +456,64 @@ void GasSolver::assembleV(double dt) {
   }
 }
 
+GasSolver::Stencil GasSolver::uStencil(int i, int j) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const std::size_t P = iu(i, j);
+  return {P, iu(m_periodic_x && i == nx - 1 ? 0 : i + 1, j), iu(m_periodic_x && i == 0 ? nx - 1 : i - 1, j),
+          j < ny - 1 ? iu(i, j + 1) : (m_periodic_y ? iu(i, 0) : P), j > 0 ? iu(i, j - 1) : (m_periodic_y ? iu(i, ny - 1) : P)};
+}
+
+GasSolver::Stencil GasSolver::vStencil(int i, int j) const {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  const std::size_t P = iv(i, j);
+  return {P, i < nx - 1 ? iv(i + 1, j) : (m_periodic_x ? iv(0, j) : P), i > 0 ? iv(i - 1, j) : (m_periodic_x ? iv(nx - 1, j) : P),
+          j < ny ? iv(i, m_periodic_y && j == ny - 1 ? 0 : j + 1) : P,
+          j > 0 ? iv(i, j - 1) : iv(i, ny - 1)};  // j = 0 is unknown only when periodic
+}
+
+namespace {
+/// aP φ_P − Σ a_nb φ_nb − b at one face (the momentum residual, in N).
+inline double residualAt(const std::vector<double>& phi, const std::vector<double>& ap, const std::vector<double>& ae,
+                         const std::vector<double>& aw, const std::vector<double>& an, const std::vector<double>& as,
+                         const std::vector<double>& b, std::size_t P, std::size_t E, std::size_t W, std::size_t N,
+                         std::size_t S) {
+  return ap[P] * phi[P] - (ae[P] * phi[E] + aw[P] * phi[W] + an[P] * phi[N] + as[P] * phi[S] + b[P]);
+}
+}  // namespace
+
+// max |residual / aP| over the unknown u faces, m/s: how far the current field is from
+// satisfying the freshly assembled momentum equations.
+double GasSolver::momentumResidualU() const {
+  double worst = 0.0;
+  for (int j = 0; j < m_grid.ny; ++j) {
+    for (int i = m_iu_lo; i < m_iu_hi; ++i) {
+      const Stencil s = uStencil(i, j);
+      const double r = residualAt(m_u, m_cu.ap, m_cu.ae, m_cu.aw, m_cu.an, m_cu.as, m_cu.b, s.P, s.E, s.W, s.N, s.S);
+      worst = std::max(worst, std::abs(r / m_cu.ap[s.P]));
+    }
+  }
+  return worst;
+}
+
+double GasSolver::momentumResidualV() const {
+  double worst = 0.0;
+  for (int j = m_jv_lo; j < m_jv_hi; ++j) {
+    for (int i = 0; i < m_grid.nx; ++i) {
+      const Stencil s = vStencil(i, j);
+      const double r = residualAt(m_v, m_cv.ap, m_cv.ae, m_cv.aw, m_cv.an, m_cv.as, m_cv.b, s.P, s.E, s.W, s.N, s.S);
+      worst = std::max(worst, std::abs(r / m_cv.ap[s.P]));
+    }
+  }
+  return worst;
+}
+
 // Symmetric Gauss–Seidel on the u equations (reads/writes m_u at unknown faces only).
 void GasSolver::sweepU() {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const auto relax = [&](int i, int j) {
-    const std::size_t P = iu(i, j);
-    const std::size_t E = iu(m_periodic_x && i == nx - 1 ? 0 : i + 1, j);
-    const std::size_t W = iu(m_periodic_x && i == 0 ? nx - 1 : i - 1, j);
-    const std::size_t N = j < ny - 1 ? iu(i, j + 1) : (m_periodic_y ? iu(i, 0) : P);
-    const std::size_t S = j > 0 ? iu(i, j - 1) : (m_periodic_y ? iu(i, ny - 1) : P);
-    m_u[P] = (m_cu.ae[P] * m_u[E] + m_cu.aw[P] * m_u[W] + m_cu.an[P] * m_u[N] + m_cu.as[P] * m_u[S] + m_cu.b[P]) /
-             m_cu.ap[P];
+    const Stencil s = uStencil(i, j);
+    m_u[s.P] = (m_cu.ae[s.P] * m_u[s.E] + m_cu.aw[s.P] * m_u[s.W] + m_cu.an[s.P] * m_u[s.N] +
+                m_cu.as[s.P] * m_u[s.S] + m_cu.b[s.P]) / m_cu.ap[s.P];
   };
   for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
     for (int j = 0; j < ny; ++j)
@@ -481,13 +528,9 @@ void GasSolver::sweepU() {
 void GasSolver::sweepV() {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const auto relax = [&](int i, int j) {
-    const std::size_t P = iv(i, j);
-    const std::size_t E = i < nx - 1 ? iv(i + 1, j) : (m_periodic_x ? iv(0, j) : P);
-    const std::size_t W = i > 0 ? iv(i - 1, j) : (m_periodic_x ? iv(nx - 1, j) : P);
-    const std::size_t N = j < ny ? iv(i, m_periodic_y && j == ny - 1 ? 0 : j + 1) : P;
-    const std::size_t S = j > 0 ? iv(i, j - 1) : iv(i, ny - 1);  // j = 0 is unknown only when periodic
-    m_v[P] = (m_cv.ae[P] * m_v[E] + m_cv.aw[P] * m_v[W] + m_cv.an[P] * m_v[N] + m_cv.as[P] * m_v[S] + m_cv.b[P]) /
-             m_cv.ap[P];
+    const Stencil s = vStencil(i, j);
+    m_v[s.P] = (m_cv.ae[s.P] * m_v[s.E] + m_cv.aw[s.P] * m_v[s.W] + m_cv.an[s.P] * m_v[s.N] +
+                m_cv.as[s.P] * m_v[s.S] + m_cv.b[s.P]) / m_cv.ap[s.P];
   };
   for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
     for (int j = m_jv_lo; j < m_jv_hi; ++j)
@@ -578,19 +621,23 @@ StepReport GasSolver::advance(double dt) {
   std::copy(m_v.begin(), m_v.end(), m_v_old.begin());
   updatePressureSystem(dt);
   computeFluxes();
-  const double m_ref = m_params.density * referenceVelocity(dt) * std::max(m_ax, m_ay);
+  const double u_ref = referenceVelocity(dt);
+  const double m_ref = m_params.density * u_ref * std::max(m_ax, m_ay);
   double pressure_seconds = 0.0;
   for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
     updateViscosity();
     assembleU(dt);
+    const double momentum_u = momentumResidualU();
     sweepU();
     assembleV(dt);
+    const double momentum_v = momentumResidualV();
     sweepV();
     applyBoundaryValues();
     computeFluxes();
     report.residual = massImbalance(dt) / m_ref;
+    report.momentum_residual = std::max(momentum_u, momentum_v) / u_ref;
     report.iterations = k;
-    if (report.residual > 1e12) {
+    if (report.residual > 1e12 || !std::isfinite(report.momentum_residual)) {
       std::ostringstream msg;
       msg << "gas solver diverged at step " << m_step + 1 << ": mass residual " << report.residual;
       throw std::runtime_error(msg.str());
@@ -600,7 +647,7 @@ StepReport GasSolver::advance(double dt) {
     pressure_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
     report.pressure_iterations += stats.iterations;
     correct();
-    if (report.residual <= m_params.solver.tolerance) {
+    if (report.residual <= m_params.solver.tolerance && report.momentum_residual <= m_params.solver.tolerance) {
       report.converged = true;
       break;
     }

@@ -27,7 +27,8 @@ namespace riser::gas {
 struct StepReport {
   int iterations = 0;              ///< SIMPLEC outer iterations
   double residual = 0.0;           ///< max cell mass imbalance before the last correction / (ρ u_ref A)
-  bool converged = false;          ///< residual ≤ tolerance within max_iterations
+  double momentum_residual = 0.0;  ///< max |aP u − Σ a_nb u_nb − b| / aP / u_ref at the start of the last iteration
+  bool converged = false;          ///< both residuals ≤ tolerance within max_iterations
   int pressure_iterations = 0;     ///< pressure-solver iterations summed over the step (1 per direct solve)
   double pressure_time_share = 0.0;  ///< fraction of the step's wall time spent in the pressure solver
   double wall_time = 0.0;          ///< s
@@ -112,6 +113,13 @@ class GasSolver {
   void updatePressureSystem(double dt);
   void assembleU(double dt);
   void assembleV(double dt);
+  struct Stencil {  // a face and its four neighbours (itself where the coefficient is zero)
+    std::size_t P, E, W, N, S;
+  };
+  Stencil uStencil(int i, int j) const;
+  Stencil vStencil(int i, int j) const;
+  double momentumResidualU() const;
+  double momentumResidualV() const;
   void sweepU();
   void sweepV();
   double massImbalance(double dt);     // fills m_rhs, returns max |imbalance|
