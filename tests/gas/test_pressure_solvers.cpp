@@ -1,1 +1,114 @@
+// Pressure-correction solvers: every registered solver solves every supported system.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "gas/FftPressureSolver.hpp"
+#include "gas/PressureSolvers.hpp"
+
+namespace riser::gas {
+namespace {
+
+enum class Sides { Periodic, Closed, Outlet };
+
+// Face coefficients of a 13 x 9 grid: uniform (cx ≠ cy, an anisotropic grid) or varying
+// smoothly by a factor up to 4 (a porosity field).
+PressureSystem makeSystem(Sides x, Sides y, bool variable) {
+  PressureSystem s;
+  const int nx = 13, ny = 9;
+  s.resize(nx, ny, x == Sides::Periodic, y == Sides::Periodic);
+  const double cx0 = 2.5, cy0 = 0.7;
+  const auto w = [&](double a, double b) { return variable ? 1.0 + 3.0 * std::pow(std::sin(0.37 * a + 0.11 * b), 2) : 1.0; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const bool boundary = x != Sides::Periodic && (i == 0 || i == nx);
+      s.cx[i + (nx + 1) * j] = boundary ? 0.0 : cx0 * w(i, j);
+    }
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double c = cy0 * w(i + 0.5, j);
+      if (y != Sides::Periodic && j == 0) c = 0.0;
+      if (y != Sides::Periodic && j == ny) c = y == Sides::Outlet ? 2.0 * c : 0.0;
+      s.cy[i + nx * j] = c;
+    }
+  return s;
+}
+
+std::vector<double> makeRhs(const PressureSystem& s) {
+  std::vector<double> b(static_cast<std::size_t>(s.nx) * s.ny);
+  for (std::size_t k = 0; k < b.size(); ++k) b[k] = std::sin(1.7 * k) + 0.3 * std::cos(0.2 * k * k);
+  if (s.singular()) {  // compatible rhs
+    const double m = std::accumulate(b.begin(), b.end(), 0.0) / b.size();
+    for (double& x : b) x -= m;
+  }
+  return b;
+}
+
+// ‖A x − b‖ / ‖b‖: 1e-12 for direct solves (round-off of a 117-unknown system with
+// condition number ~1e3), PCG is asked for 1e-13.
+double relativeResidual(const PressureSystem& s, const std::vector<double>& x, const std::vector<double>& b) {
+  std::vector<double> ax(b.size());
+  s.apply(x, ax);
+  double r = 0.0, n = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    r += (ax[k] - b[k]) * (ax[k] - b[k]);
+    n += b[k] * b[k];
+  }
+  return std::sqrt(r / n);
+}
+
+struct Case {
+  Sides x, y;
+  bool variable;
+};
+
+class EverySolver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySolver, SolvesEverySupportedSystem) {
+  for (const Case c : {Case{Sides::Periodic, Sides::Periodic, false}, Case{Sides::Closed, Sides::Closed, false},
+                       Case{Sides::Closed, Sides::Outlet, false}, Case{Sides::Periodic, Sides::Outlet, false},
+                       Case{Sides::Closed, Sides::Periodic, false}, Case{Sides::Periodic, Sides::Periodic, true},
+                       Case{Sides::Closed, Sides::Closed, true}, Case{Sides::Closed, Sides::Outlet, true}}) {
+    const PressureSystem s = makeSystem(c.x, c.y, c.variable);
+    const std::vector<double> b = makeRhs(s);
+    auto solver = makePressureSolver(GetParam());
+    solver->setCoefficients(s);
+    std::vector<double> x(b.size());
+    solver->solve(b, x, 1e-13);
+    EXPECT_LT(relativeResidual(s, x, b), 1e-12) << GetParam() << " case " << int(c.x) << int(c.y) << c.variable;
+    if (s.singular()) {  // gauge: zero mean
+      EXPECT_NEAR(std::accumulate(x.begin(), x.end(), 0.0), 0.0, 1e-10);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Gas, EverySolver, ::testing::ValuesIn(pressureSolverNames()));
+
+// Uniform coefficients are detected and solved by one transform pair; varying ones by PCG,
+// which with the mean-coefficient preconditioner converges in few iterations.
+TEST(FftPressureSolver, DirectForUniformPcgForVariable) {
+  FftPressureSolver fft;
+  fft.setCoefficients(makeSystem(Sides::Closed, Sides::Outlet, false));
+  EXPECT_TRUE(fft.direct());
+  const PressureSystem var = makeSystem(Sides::Closed, Sides::Outlet, true);
+  fft.setCoefficients(var);
+  EXPECT_FALSE(fft.direct());
+  const std::vector<double> b = makeRhs(var);
+  std::vector<double> x(b.size());
+  const PressureSolveStats st = fft.solve(b, x, 1e-13);
+  EXPECT_LT(st.iterations, 40);
+  std::printf("PCG with FFT preconditioner, coefficient ratio 4: %d iterations to 1e-13\n", st.iterations);
+}
+
+TEST(PressureSolvers, UnknownNameListsValidOnes) {
+  try {
+    makePressureSolver("multigrid");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fft"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace riser::gas
