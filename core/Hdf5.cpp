@@ -152,8 +152,7 @@ std::string stringAttribute(hid_t loc, const std::string& path, const std::strin
   Handle type(H5Aget_type(attr.id()));
   if (H5Tis_variable_str(type.id()) > 0) {
     char* text = nullptr;
-    Handle mem(H5Tcopy(H5T_C_S1));
-    H5Tset_size(mem.id(), H5T_VARIABLE);
+    Handle mem(H5Tcopy(type.id()));  // same size and character set (h5py writes UTF-8)
     checkStatus(H5Aread(attr.id(), mem.id(), &text), "read attribute " + name);
     std::string out = text ? text : "";
     H5free_memory(text);
