@@ -5,6 +5,7 @@ add_library(riser_dsmc
   Parcels.cpp
   ParticleParams.cpp
   ParticleMotion.cpp
+  GasSampler.cpp
   ParticleBoundaries.cpp
   Porosity.cpp
   CollisionOperator.cpp
@@ -14,6 +15,8 @@ add_library(riser_dsmc
   NoCollisions.cpp
   CohesiveForce.cpp
   ParticlePhase.cpp
+  PeriodicBox.cpp
+  Verification.cpp
   drag/DragLaws.cpp
   drag/DiFelice.cpp
   drag/Beetstra.cpp

@@ -1,5 +1,6 @@
 #include "dsmc/CollisionOperator.hpp"
 
+#include <Eigen/Geometry>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>

@@ -31,12 +31,28 @@ double phi2(double z) {
   return z < 1e-3 ? 0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0 : (z + std::expm1(-z)) / (z * z);
 }
 
+namespace {
+/// phi1 and phi2 from one expm1 (the hot loop's only transcendental besides the drag law).
+inline void phiFunctions(double z, double& f1, double& f2) {
+  if (z < 1e-3) {
+    f1 = 1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0;
+    f2 = 0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0;
+    return;
+  }
+  const double em = std::expm1(-z), inv = 1.0 / z;
+  f1 = -em * inv;
+  f2 = (z + em) * inv * inv;
+}
+}  // namespace
+
 ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
     : m_drag(std::move(drag)), m_gravity(gravity) {}
 
 void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, double dt, DragExchange& exchange,
-                             std::span<const double> extra_force) const {
+                             std::span<const double> extra_force) {
   if (!parcels.sorted()) throw std::logic_error("ParticleMotion::advance: parcels must be sorted by cell");
+  m_sampler.bind(gas);
+  const GasSampler& sampler = m_sampler;
   const std::size_t n_cells = gas.grid->cells();
   double* x = parcels.x().data();
   double* y = parcels.y().data();
@@ -51,11 +67,11 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::size_t c = 0; c < n_cells; ++c) {
     const std::size_t begin = parcels.cellStart(c), end = begin + parcels.cellCount(c);
-    DragInput in{gas.density, gas.viscosity, 0.0, gas.porosity[c], 0.0};
+    DragInput in = makeDragInput(sampler.density(), sampler.viscosity(), 0.0, sampler.porosity(c), 0.0);
     double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0;
     for (std::size_t k = begin; k < end; ++k) {
-      const Eigen::Vector2d ug = gas.velocityAt(x[k], y[k]);
-      const Eigen::Vector2d grad_p = gas.pressureGradientAt(x[k], y[k]);
+      const Eigen::Vector2d ug = sampler.velocityAt(x[k], y[k]);
+      const Eigen::Vector2d grad_p = sampler.pressureGradientAt(x[k], y[k]);
       const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol;
       const double su = ug.x() - u[k], sv = ug.y() - v[k], sw = -w[k];
       in.diameter = d[k];
@@ -68,7 +84,9 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
         ax += extra_force[2 * k] / m;
         ay += extra_force[2 * k + 1] / m;
       }
-      const double p1 = dt * phi1(z), p2 = dt * dt * phi2(z);
+      double f1, f2;
+      phiFunctions(z, f1, f2);
+      const double p1 = dt * f1, p2 = dt * dt * f2;
       const double rx = kk * su + ax, ry = kk * sv + ay, rw = kk * sw;
       const double u0 = u[k], v0 = v[k];
       x[k] += u0 * dt + rx * p2;

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "dsmc/GasSampler.hpp"
 #include "dsmc/Parcels.hpp"
 #include "dsmc/drag/DragLaw.hpp"
 #include "gas/GasField.hpp"
@@ -50,7 +51,7 @@ class ParticleMotion {
   /// `extra_force` (optional, size 2 * parcels, N per real particle, x then y interleaved)
   /// is added to the frozen force (the cohesive F_v).
   void advance(Parcels& parcels, const gas::GasFieldView& gas, double dt, DragExchange& exchange,
-               std::span<const double> extra_force = {}) const;
+               std::span<const double> extra_force = {});
 
   const DragLaw& drag() const { return *m_drag; }
   Eigen::Vector2d gravity() const { return m_gravity; }
@@ -58,6 +59,7 @@ class ParticleMotion {
  private:
   std::unique_ptr<DragLaw> m_drag;
   Eigen::Vector2d m_gravity;
+  GasSampler m_sampler;  ///< the frozen gas of the current step
 };
 
 }  // namespace riser::dsmc

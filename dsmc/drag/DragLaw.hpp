@@ -23,6 +23,8 @@ struct DragInput {
   double diameter = 0.0;       ///< d, m
   double porosity = 1.0;       ///< eps_g in the parcel's cell (pseudo-3D, seed 000 Eq. 13)
   double slip = 0.0;           ///< |u_g - v|, interstitial slip speed, m/s
+  double log_porosity = 0.0;   ///< ln(eps_g), set with porosity (per cell, so the hot loop
+                               ///< pays no log per parcel for powers eps^x = exp(x ln eps))
 
   /// Particle Reynolds number on the interstitial slip, seed 000 Eq. (9).
   double reynolds() const { return gas_density * diameter * slip / gas_viscosity; }
@@ -37,6 +39,9 @@ class DragLaw {
   /// Registered name (as in YAML).
   virtual std::string_view name() const = 0;
 };
+
+/// A DragInput with log_porosity consistent with porosity.
+DragInput makeDragInput(double gas_density, double gas_viscosity, double diameter, double porosity, double slip);
 
 /// Stokes coefficient 3 pi mu d, the common small-Re limit of every law.
 double stokesCoefficient(const DragInput& in);

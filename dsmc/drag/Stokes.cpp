@@ -1,11 +1,17 @@
 #include "dsmc/drag/Stokes.hpp"
 
+#include <cmath>
+
 #include "core/Constants.hpp"
 
 namespace riser::dsmc {
 
 // Stokes (1851): F = 3 pi mu d (u - v).
 double stokesCoefficient(const DragInput& in) { return 3.0 * core::PI * in.gas_viscosity * in.diameter; }
+
+DragInput makeDragInput(double gas_density, double gas_viscosity, double diameter, double porosity, double slip) {
+  return DragInput{gas_density, gas_viscosity, diameter, porosity, slip, std::log(porosity)};
+}
 
 double Stokes::coefficient(const DragInput& in) const { return stokesCoefficient(in); }
 

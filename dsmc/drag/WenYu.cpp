@@ -9,7 +9,7 @@ namespace riser::dsmc {
 double WenYu::coefficient(const DragInput& in) const {
   const double eps = in.porosity;
   const double re_s = eps * in.reynolds();
-  const double voidage = std::pow(eps, -2.65);  // Wen & Yu (1966)
+  const double voidage = std::exp(-2.65 * in.log_porosity);  // eps^-2.65, Wen & Yu (1966)
   if (re_s < 1000.0) {
     // C_D Re_s = 24 (1 + 0.15 Re_s^0.687) (Schiller & Naumann 1933), so with
     // D = (pi/8) C_D rho d^2 |u_g - v| eps^-1.65 = 3 pi mu d (1 + 0.15 Re_s^0.687) eps^-2.65.

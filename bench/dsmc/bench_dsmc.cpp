@@ -1,0 +1,85 @@
+// Particle-step throughput at the seed 000 base-case density (40 x 150 cells, ~50 parcels
+// per cell, 1 um, di_felice drag, NTC in 2 x 2 sub-cells, walls + periodic top/bottom so the
+// population stays fixed), and collisions resolved per second in a cooling box
+// (1e5 parcels, eps_s = 0.05, e = 0.9). Threads: set OMP_NUM_THREADS.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <memory>
+
+#include "agglomeration/InelasticRebound.hpp"
+#include "core/Config.hpp"
+#include "core/Random.hpp"
+#include "dsmc/CollisionSchemes.hpp"
+#include "dsmc/ParticlePhase.hpp"
+#include "dsmc/PeriodicBox.hpp"
+#include "dsmc/drag/DragLaws.hpp"
+#include "gas/GasField.hpp"
+
+namespace {
+
+using namespace riser;
+
+struct BaseCase {
+  core::Grid grid = core::Grid::uniform(40, 150, 0.05, 1.0, 1e-6);
+  agglomeration::InelasticRebound rule{0.6};
+  std::unique_ptr<gas::QuiescentGas> gas;
+  std::unique_ptr<dsmc::ParticlePhase> phase;
+
+  explicit BaseCase(const std::string& scheme) {
+    auto cfg = core::Config::fromString("particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme + "}\n");
+    core::Boundaries sides = core::Boundaries::periodicBox();
+    sides.left.kind = sides.right.kind = core::BoundaryKind::Wall;
+    auto setup = dsmc::ParticlePhaseSetup::fromYaml(cfg.root(), grid, sides, rule, 1);
+    gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, false, true);
+    phase = std::make_unique<dsmc::ParticlePhase>(std::move(setup));
+    core::RandomStream rng(1, core::Stream::Test, 0, 0);
+    const std::size_t n = 50 * grid.cells();
+    phase->parcels().reserve(n);
+    // Granular temperature 1e-4 m^2/s^2 (cm/s fluctuations, as in seed 000 Fig. 9).
+    for (std::size_t k = 0; k < n; ++k)
+      phase->parcels().add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), 0.01 * rng.normal(),
+                            0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
+  }
+};
+
+void particleStep(benchmark::State& state, const std::string& scheme) {
+  BaseCase base(scheme);
+  const auto view = base.gas->view();
+  for (int k = 0; k < 5; ++k) base.phase->step(view, 1e-7);  // warm-up: buffers reach size
+  for (auto _ : state) base.phase->step(view, 1e-7);
+  state.counters["parcel_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(base.phase->parcels().size()) * state.iterations(),
+                         benchmark::Counter::kIsRate);
+  state.counters["threads"] = omp_get_max_threads();
+}
+BENCHMARK_CAPTURE(particleStep, ntc, std::string("ntc"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, probability, std::string("probability"))->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void sortOnly(benchmark::State& state) {
+  BaseCase base("ntc");
+  const auto binning = base.phase->collisions().binning();
+  for (auto _ : state) {
+    base.phase->parcels().sortByBin(binning);
+  }
+  state.counters["parcels_per_s"] = benchmark::Counter(
+      static_cast<double>(base.phase->parcels().size()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(sortOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void coolingBox(benchmark::State& state) {
+  auto cfg = core::Config::fromString(
+      "particles: {restitution: 0.9, drag: {model: none}}\n"
+      "collision: {scheme: ntc, subcells: [2, 2]}\n"
+      "box: {parcels: 100000, solids_fraction: 0.05, cells: [10, 10], collision_time_fraction: 0.05}\n");
+  agglomeration::InelasticRebound rule(0.9);
+  dsmc::PeriodicBox box(cfg.root(), rule);
+  for (auto _ : state) box.step();
+  state.counters["collisions_per_s"] = benchmark::Counter(
+      static_cast<double>(box.phase().collisions().counters().total_collisions), benchmark::Counter::kIsRate);
+}
+BENCHMARK(coolingBox)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

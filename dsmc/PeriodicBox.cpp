@@ -1,0 +1,158 @@
+#include "dsmc/PeriodicBox.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/Config.hpp"
+#include "core/Random.hpp"
+
+namespace riser::dsmc {
+
+BoxParams BoxParams::fromYaml(const core::Node& node) {
+  BoxParams b;
+  b.parcels = node.integer("parcels", b.parcels, core::Range::closed(2, 1e9), "parcels in the box");
+  b.solids_fraction = node.number("solids_fraction", b.solids_fraction, core::Range::closed(1e-6, 0.5),
+                                  "solids volume fraction (sets the box size)");
+  b.granular_temperature = node.quantity("granular_temperature", "m^2/s^2", b.granular_temperature,
+                                         core::Range::positive(), "initial variance of each velocity component");
+  const auto cells = node.numbers("cells", {8.0, 8.0}, core::Range::closed(3, 4096), "gas cells [nx, ny]");
+  if (cells.size() != 2) node.fail("cells", "expected [nx, ny]");
+  b.cells_x = static_cast<int>(cells[0]);
+  b.cells_y = static_cast<int>(cells[1]);
+  b.uniform = node.choice("distribution", {"maxwellian", "uniform"}, "maxwellian",
+                          "initial velocity distribution of each component") == "uniform";
+  b.collision_time_fraction = node.number("collision_time_fraction", 0.0, core::Range::closed(0.0, 1.0),
+                                          "> 0: particle step = this fraction of 1/nu(theta)");
+  return b;
+}
+
+// seed 000 Eq. (19) with 6.77 = 12/sqrt(pi); per particle nu = 2 f_c (derivation in docs/dsmc.md).
+double collisionsPerParticle(double phi, double d, double g0, double theta) {
+  return 2.0 * 12.0 / std::sqrt(core::PI) * phi / d * g0 * std::sqrt(theta);
+}
+
+PeriodicBox::PeriodicBox(const core::Node& root, const agglomeration::CollisionRule& rule) {
+  m_box = BoxParams::fromYaml(root.child("box"));
+  const auto seed = static_cast<std::uint64_t>(root.child("run").integer("seed", 1, core::Range::atLeast(0), "random seed"));
+  // Geometry: depth d, square side from N W V_p = phi L^2 d.
+  const ParticleParams probe = ParticleParams::fromYaml(root.child("particles"));
+  const double area = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume() /
+                      (m_box.solids_fraction * probe.diameter);
+  const double side = std::sqrt(area);
+  const core::Grid grid = core::Grid::uniform(m_box.cells_x, m_box.cells_y, side, side, probe.diameter);
+  auto setup = ParticlePhaseSetup::fromYaml(root, grid, core::Boundaries::periodicBox(), rule, seed);
+  setup.gravity = {0.0, 0.0};
+  m_fixed_dt = setup.particles.time_step;
+  m_gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, true, true);
+  m_phase = std::make_unique<ParticlePhase>(std::move(setup));
+  place(seed);
+}
+
+void PeriodicBox::place(std::uint64_t seed) {
+  const auto& pp = m_phase->particles();
+  const auto& grid = m_phase->grid();
+  core::RandomStream rng(seed, core::Stream::Verification, 0, 0);
+  // Uniform on (-a, a) has variance a^2/3 = theta.
+  const double sd = std::sqrt(m_box.granular_temperature), a = std::sqrt(3.0) * sd;
+  auto draw = [&] { return m_box.uniform ? rng.uniform(-a, a) : sd * rng.normal(); };
+  auto& parcels = m_phase->parcels();
+  parcels.reserve(static_cast<std::size_t>(m_box.parcels));
+  double mu = 0.0, mv = 0.0, mw = 0.0;
+  for (long k = 0; k < m_box.parcels; ++k) {
+    ParcelState p;
+    p.x = rng.uniform(0.0, grid.width);
+    p.y = rng.uniform(0.0, grid.height);
+    p.u = draw();
+    p.v = draw();
+    p.w = draw();
+    p.diameter = pp.diameter;
+    p.density = pp.density;
+    p.weight = pp.real_per_parcel;
+    mu += p.u;
+    mv += p.v;
+    mw += p.w;
+    parcels.add(p);
+  }
+  // Remove the sampled mean so the box is at rest (theta is then the full <v^2>/3).
+  const double n = static_cast<double>(m_box.parcels);
+  for (std::size_t k = 0; k < parcels.size(); ++k) {
+    parcels.u()[k] -= mu / n;
+    parcels.v()[k] -= mv / n;
+    parcels.w()[k] -= mw / n;
+  }
+}
+
+double PeriodicBox::granularTemperature() const {
+  const auto& p = m_phase->parcels();
+  const auto u = p.u(), v = p.v(), w = p.w();
+  const double n = static_cast<double>(p.size());
+  double mu = 0, mv = 0, mw = 0, s2 = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    mu += u[k];
+    mv += v[k];
+    mw += w[k];
+  }
+  mu /= n;
+  mv /= n;
+  mw /= n;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    s2 += (u[k] - mu) * (u[k] - mu) + (v[k] - mv) * (v[k] - mv) + (w[k] - mw) * (w[k] - mw);
+  return s2 / (3.0 * n);
+}
+
+double PeriodicBox::collisionCellTemperature() const {
+  const auto& p = m_phase->parcels();
+  const Binning binning = m_phase->collisions().binning();
+  std::vector<double> n(binning.bins(), 0.0), su(n), sv(n), sw(n), s2(n);
+  const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const auto b = binning.binOf(x[k], y[k]);
+    n[b] += 1.0;
+    su[b] += u[k];
+    sv[b] += v[k];
+    sw[b] += w[k];
+    s2[b] += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+  }
+  double sum = 0.0, dof = 0.0;
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    if (n[b] < 2.0) continue;
+    sum += s2[b] - (su[b] * su[b] + sv[b] * sv[b] + sw[b] * sw[b]) / n[b];
+    dof += n[b] - 1.0;
+  }
+  return sum / (3.0 * dof);
+}
+
+double PeriodicBox::solidsFraction() const {
+  const auto& grid = m_phase->grid();
+  const auto& pp = m_phase->particles();
+  return static_cast<double>(m_phase->parcels().size()) * pp.real_per_parcel * pp.volume() /
+         (grid.width * grid.height * grid.depth);
+}
+
+double PeriodicBox::theoryCollisionsPerParticle() const {
+  const double phi = solidsFraction();
+  const double g0 = m_phase->collisions().params().enskog ? carnahanStarling(phi) : 1.0;
+  return collisionsPerParticle(phi, m_phase->particles().diameter, g0, granularTemperature());
+}
+
+double PeriodicBox::nextTimeStep() const {
+  if (m_box.collision_time_fraction <= 0.0) return m_fixed_dt;
+  return m_box.collision_time_fraction / theoryCollisionsPerParticle();
+}
+
+void PeriodicBox::step() {
+  const double dt = nextTimeStep();
+  m_phase->step(m_gas->view(), dt);
+  m_time += dt;
+}
+
+void PeriodicBox::runUntil(double t_end) {
+  while (m_time < t_end * (1.0 - 1e-12)) {
+    const double dt = std::min(nextTimeStep(), t_end - m_time);
+    m_phase->step(m_gas->view(), dt);
+    m_time += dt;
+  }
+}
+
+}  // namespace riser::dsmc

@@ -1,0 +1,78 @@
+#pragma once
+/// \file A homogeneous periodic box of parcels in a quiescent gas, without walls or gravity:
+/// the kinetic-theory verification cases (collision frequency, Haff's law, Maxwellian).
+///
+/// YAML (`box:` plus the usual `particles:` and `collision:` sections):
+///   box: {parcels: 100000, solids_fraction: 0.01, granular_temperature: 1e-4 m^2/s^2,
+///         cells: [8, 8], distribution: maxwellian | uniform, collision_time_fraction: 0.02}
+/// The box is square with depth = one particle diameter; its side follows from the parcel
+/// count and the solids fraction. With collision_time_fraction > 0 the particle step is
+/// that fraction of the current mean collision time 1/nu(theta) (adaptive, for cooling).
+
+#include <memory>
+#include <string>
+
+#include "agglomeration/CollisionRule.hpp"
+#include "dsmc/ParticlePhase.hpp"
+#include "gas/GasField.hpp"
+
+namespace riser::core {
+class Node;
+}
+
+namespace riser::dsmc {
+
+struct BoxParams {
+  long parcels = 100000;
+  double solids_fraction = 0.01;
+  double granular_temperature = 1.0e-4;  ///< m^2/s^2 per component
+  int cells_x = 8, cells_y = 8;
+  bool uniform = false;                  ///< initial velocities uniform instead of Maxwellian
+  double collision_time_fraction = 0.0;  ///< > 0: adaptive dt = fraction / nu(theta)
+  static BoxParams fromYaml(const core::Node& box);
+};
+
+/// Kinetic theory of hard spheres (seed 000 Eq. 19, read as collisions per particle per
+/// second counted once per pair): f_c = (12/sqrt(pi)) (eps_s/d) g0 sqrt(theta); every
+/// collision involves two particles, so a particle collides nu = 2 f_c times per second.
+double collisionsPerParticle(double solids_fraction, double diameter, double g0, double theta);
+
+class PeriodicBox {
+ public:
+  /// Reads box:, particles:, collision:, run.seed from the root; `rule` must outlive the box.
+  PeriodicBox(const core::Node& root, const agglomeration::CollisionRule& rule);
+
+  /// One particle step; dt from particles.time_step or the adaptive rule.
+  void step();
+  /// Steps until the simulated time reaches t_end (the last step is shortened to land on it).
+  void runUntil(double t_end);
+
+  double time() const { return m_time; }
+  /// theta = <|v - <v>|^2> / 3 over all parcels, m^2/s^2.
+  double granularTemperature() const;
+  /// theta from the peculiar velocities relative to each DSMC collision cell's own mean,
+  /// pooled unbiased: sum_b sum_k |v_k - <v>_b|^2 / (3 sum_b (n_b - 1)). This is the
+  /// thermal temperature of the homogeneous gas; it excludes the (collision-invariant)
+  /// drift of each collision cell, which parcels that stay in one sub-cell for thousands of
+  /// collision times cannot exchange (see docs/dsmc.md, Haff's law).
+  double collisionCellTemperature() const;
+  /// Exact solids fraction N W V_p / V_box.
+  double solidsFraction() const;
+  /// nu of collisionsPerParticle() at the current theta, with g0 = 1 or Carnahan-Starling.
+  double theoryCollisionsPerParticle() const;
+  /// Time step the next step() would take.
+  double nextTimeStep() const;
+  ParticlePhase& phase() { return *m_phase; }
+  const ParticlePhase& phase() const { return *m_phase; }
+  const BoxParams& params() const { return m_box; }
+
+ private:
+  void place(std::uint64_t seed);
+  BoxParams m_box;
+  std::unique_ptr<gas::QuiescentGas> m_gas;
+  std::unique_ptr<ParticlePhase> m_phase;
+  double m_time = 0.0;
+  double m_fixed_dt = 0.0;
+};
+
+}  // namespace riser::dsmc

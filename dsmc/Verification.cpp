@@ -1,0 +1,209 @@
+#include "dsmc/Verification.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include "agglomeration/CollisionRules.hpp"
+#include "agglomeration/InelasticRebound.hpp"
+#include "core/Config.hpp"
+#include "dsmc/NoCollisions.hpp"
+#include "dsmc/PeriodicBox.hpp"
+#include "dsmc/drag/DragLaws.hpp"
+
+namespace riser::dsmc::verification {
+namespace {
+
+using Case = std::function<VerificationResult(core::Config&)>;
+
+VerificationResult finish(VerificationResult r) {
+  r.passed = r.error <= r.tolerance;
+  return r;
+}
+
+double tolerance(const core::Node& v, double def) {
+  return v.number("tolerance", def, core::Range::positive(), "pass/fail tolerance (derivation in docs/dsmc.md)");
+}
+
+// 1. Elastic box: collisions per particle per second vs 2 f_c (seed 000 Eq. 19).
+VerificationResult collisionFrequency(core::Config& cfg) {
+  const core::Node v = cfg.root().child("verification");
+  const double per_particle = v.number("collisions_per_particle", 2.0, core::Range::positive(),
+                                       "simulated collisions per particle (sets the statistics)");
+  const double tol = tolerance(v, 0.02);
+  agglomeration::InelasticRebound elastic(1.0);
+  PeriodicBox box(cfg.root(), elastic);
+  const double nu_theory = box.theoryCollisionsPerParticle();
+  box.runUntil(per_particle / nu_theory);
+  const auto events = static_cast<double>(box.phase().collisions().counters().total_collisions);
+  const double n = static_cast<double>(box.phase().parcels().size());
+  const double nu = 2.0 * events / (n * box.time());
+  VerificationResult r{"collision_frequency", nu, nu_theory, std::abs(nu / nu_theory - 1.0), tol, false, {}};
+  r.description = fmt::format(
+      "collisions per particle per second, eps_s = {:.4g}, g0 = {}, scheme {}: {:.0f} events, Poisson "
+      "1-sigma {:.2f}%", box.solidsFraction(), box.phase().collisions().params().enskog ? "Carnahan-Starling" : "1",
+      box.phase().collisions().scheme().name(), events, 100.0 / std::sqrt(std::max(events, 1.0)));
+  return finish(r);
+}
+
+// 2. Haff's law: theta(t)/theta0 = 1/(1 + t/tau0)^2, tau0 = 6/((1 - e^2) nu0).
+VerificationResult haff(core::Config& cfg) {
+  const core::Node v = cfg.root().child("verification");
+  const double horizon = v.number("tau0_multiples", 10.0, core::Range::positive(), "run to this many tau0");
+  const long samples = v.integer("samples", 20, core::Range::closed(1, 1000), "comparison times");
+  const double tol = tolerance(v, 0.03);
+  const double e = cfg.root().child("particles").number("restitution", 0.6, core::Range::restitution());
+  agglomeration::InelasticRebound rule(e);
+  PeriodicBox box(cfg.root(), rule);
+  const double theta0 = box.collisionCellTemperature();
+  const double tau0 = 6.0 / ((1.0 - e * e) * box.theoryCollisionsPerParticle());
+  double worst = 0.0, at_measured = 1.0, at_theory = 1.0;
+  for (long k = 1; k <= samples; ++k) {
+    const double t = horizon * tau0 * static_cast<double>(k) / static_cast<double>(samples);
+    box.runUntil(t);
+    const double ratio = box.collisionCellTemperature() / theta0;
+    const double theory = 1.0 / ((1.0 + t / tau0) * (1.0 + t / tau0));
+    if (std::abs(ratio / theory - 1.0) >= worst) {
+      worst = std::abs(ratio / theory - 1.0);
+      at_measured = ratio;
+      at_theory = theory;
+    }
+  }
+  VerificationResult r{"haff", at_measured, at_theory, worst, tol, false, {}};
+  r.description = fmt::format("collision-cell theta/theta0 vs 1/(1+t/tau0)^2 for e = {}, worst of {} times up to {} tau0 "
+                              "(tau0 = {:.4g} s); {} parcels, {} particle steps",
+                              e, samples, horizon, tau0, box.phase().parcels().size(), box.phase().stepIndex());
+  return finish(r);
+}
+
+// 3. Elastic collisions drive any distribution to the Maxwellian: kurtosis 3 per component.
+VerificationResult maxwellian(core::Config& cfg) {
+  const core::Node v = cfg.root().child("verification");
+  const double per_particle = v.number("collisions_per_particle", 15.0, core::Range::positive(),
+                                       "simulated collisions per particle before measuring");
+  const double tol = tolerance(v, 0.05);
+  agglomeration::InelasticRebound elastic(1.0);
+  PeriodicBox box(cfg.root(), elastic);
+  box.runUntil(per_particle / box.theoryCollisionsPerParticle());
+  const auto& p = box.phase().parcels();
+  double worst = 3.0;
+  for (const auto comp : {p.u(), p.v(), p.w()}) {
+    double m1 = 0.0, m2 = 0.0, m4 = 0.0;
+    for (const double c : comp) m1 += c;
+    m1 /= static_cast<double>(comp.size());
+    for (const double c : comp) {
+      const double d2 = (c - m1) * (c - m1);
+      m2 += d2;
+      m4 += d2 * d2;
+    }
+    const double kurt = m4 * static_cast<double>(comp.size()) / (m2 * m2);
+    if (std::abs(kurt - 3.0) > std::abs(worst - 3.0)) worst = kurt;
+  }
+  VerificationResult r{"maxwellian", worst, 3.0, std::abs(worst - 3.0), tol, false, {}};
+  r.description = fmt::format("worst velocity-component kurtosis after {} collisions per particle from a {} start; "
+                              "{} parcels, standard error sqrt(24/N) = {:.4f}",
+                              per_particle, box.params().uniform ? "uniform" : "Maxwellian", p.size(),
+                              std::sqrt(24.0 / static_cast<double>(p.size())));
+  return finish(r);
+}
+
+/// A single parcel falling from rest in quiescent gas (no pressure gradient).
+struct Settling {
+  double measured = 0.0, root = 0.0, stokes = 0.0, reynolds = 0.0;
+  std::string law;
+};
+
+Settling settle(core::Config& cfg) {
+  const core::Node root = cfg.root();
+  const core::Node v = root.child("verification");
+  const double rho_g = v.quantity("gas_density", "kg/m^3", 1.2, core::Range::positive(), "gas density");
+  const double mu_g = v.quantity("gas_viscosity", "Pa s", 1.5e-5, core::Range::positive(), "gas viscosity");
+  const double relax = v.number("relaxation_times", 60.0, core::Range::positive(), "run this many m/D");
+  ParticlePhaseSetup setup;
+  setup.particles = ParticleParams::fromYaml(root.child("particles"));
+  setup.drag = makeDragLaw(root.child("particles").child("drag"));
+  const double d = setup.particles.diameter, m = setup.particles.mass(), g = core::STANDARD_GRAVITY;
+  const double big = 1.0;  // m: the parcel never reaches a side in the run
+  setup.grid = core::Grid::uniform(3, 3, big, big, d);
+  setup.sides = core::Boundaries::periodicBox();
+  setup.scheme = NoCollisions::make(root.child("collision"));
+  agglomeration::InelasticRebound rule(1.0);
+  setup.rule = &rule;
+  setup.gravity = {0.0, -g};
+  Settling s;
+  s.law = std::string(setup.drag->name());
+  // Independent root of D(v) v = m g by bisection on [0, v_hi].
+  const auto residual = [&](double speed) {
+    return setup.drag->coefficient(makeDragInput(rho_g, mu_g, d, 1.0, speed)) * speed - m * g;
+  };
+  double lo = 0.0, hi = 1.0;
+  while (residual(hi) < 0.0) hi *= 2.0;
+  for (int it = 0; it < 200; ++it) (residual(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+  s.root = 0.5 * (lo + hi);
+  s.stokes = m * g / (3.0 * core::PI * mu_g * d);
+  s.reynolds = rho_g * d * s.root / mu_g;
+  const double tau = m / setup.drag->coefficient(makeDragInput(rho_g, mu_g, d, 1.0, s.root));
+  gas::QuiescentGas gas(setup.grid, rho_g, mu_g, true, true);
+  const double dt = setup.particles.time_step;
+  ParticlePhase phase(std::move(setup));
+  phase.parcels().add(ParcelState{0.5 * big, 0.5 * big, 0.0, 0.0, 0.0, d, phase.particles().density, 1.0});
+  const auto steps = static_cast<long>(std::ceil(relax * tau / dt));
+  for (long k = 0; k < steps; ++k) phase.step(gas.view(), dt);
+  s.measured = -phase.parcels().v()[0];
+  return s;
+}
+
+// 5a. Terminal velocity of the configured drag law vs the root of D(v) v = m g.
+VerificationResult terminalVelocity(core::Config& cfg) {
+  const double tol = tolerance(cfg.root().child("verification"), 0.005);
+  const Settling s = settle(cfg);
+  VerificationResult r{"terminal_velocity", s.measured, s.root, std::abs(s.measured / s.root - 1.0), tol, false, {}};
+  r.description = fmt::format("settling speed of one parcel, drag law {}, Re = {:.3g}, vs the bisection root of "
+                              "D(v) v = m g", s.law, s.reynolds);
+  return finish(r);
+}
+
+// 5b. Stokes' law v = m g / (3 pi mu d) at Re < 1e-3.
+VerificationResult stokesSettling(core::Config& cfg) {
+  const double tol = tolerance(cfg.root().child("verification"), 0.05);
+  const Settling s = settle(cfg);
+  VerificationResult r{"stokes_settling", s.measured, s.stokes, std::abs(s.measured / s.stokes - 1.0), tol, false, {}};
+  r.description = fmt::format("settling speed, drag law {}, vs Stokes m g/(3 pi mu d) at Re = {:.3g}", s.law,
+                              s.reynolds);
+  r = finish(r);
+  r.passed = r.passed && s.reynolds < 1e-3;
+  return r;
+}
+
+const std::map<std::string, Case>& cases() {
+  static const std::map<std::string, Case> table{
+      {"collision_frequency", &collisionFrequency}, {"haff", &haff},
+      {"maxwellian", &maxwellian},                 {"terminal_velocity", &terminalVelocity},
+      {"stokes_settling", &stokesSettling},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> verificationNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, fn] : cases()) names.push_back(name);
+  return names;
+}
+
+VerificationResult runVerification(const std::string& name, core::Config& cfg) {
+  const auto it = cases().find(name);
+  if (it == cases().end()) {
+    std::string valid;
+    for (const auto& n : verificationNames()) valid += (valid.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown dsmc verification case '" + name + "'; valid: " + valid);
+  }
+  return it->second(cfg);
+}
+
+}  // namespace riser::dsmc::verification

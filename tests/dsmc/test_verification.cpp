@@ -1,0 +1,96 @@
+// Verification of the particle phase against kinetic theory and exact settling, through the
+// same library API `riser verify` calls (dsmc/Verification.hpp) and the inputs in
+// inputs/verification/. Tolerances and their statistics are stated per test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/Config.hpp"
+#include "dsmc/Verification.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using riser::core::Config;
+using riser::dsmc::verification::runVerification;
+using riser::dsmc::verification::VerificationResult;
+
+Config input(const std::string& name) {
+  return Config::fromFile(std::string(RISER_SOURCE_DIR) + "/inputs/verification/" + name + ".yaml");
+}
+
+VerificationResult run(const std::string& name, std::initializer_list<const char*> sets = {}) {
+  Config cfg = input(name);
+  for (const char* s : sets) cfg.set(s);
+  const VerificationResult r = runVerification(name, cfg);
+  std::printf("[%s] measured %.6g theory %.6g error %.3g (tol %.3g): %s\n", r.name.c_str(), r.measured, r.theory,
+              r.error, r.tolerance, r.description.c_str());
+  cfg.checkAllKeysUsed();
+  return r;
+}
+
+// 1. Collision frequency, eps_s = 0.001, 0.01, 0.05, g0 = 1: each run has 1e5 events
+// (50000 parcels x 4 collisions / 2), Poisson relative error 1/sqrt(1e5) = 0.32 %, so the
+// 2 % tolerance of the brief is > 6 sigma and any real bias above ~1 % shows.
+class CollisionFrequency : public ::testing::TestWithParam<const char*> {};
+TEST_P(CollisionFrequency, MatchesKineticTheoryWithoutEnskog) {
+  const std::string set = std::string("box.solids_fraction=") + GetParam();
+  const auto r = run("collision_frequency", {set.c_str()});
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_LT(r.error, 0.02);
+}
+TEST_P(CollisionFrequency, MatchesEnskogWithCarnahanStarling) {
+  const std::string set = std::string("box.solids_fraction=") + GetParam();
+  const auto r = run("collision_frequency", {set.c_str(), "collision.enskog=true"});
+  EXPECT_TRUE(r.passed) << r.description;
+}
+TEST_P(CollisionFrequency, ProbabilitySchemeMatchesToo) {
+  const std::string set = std::string("box.solids_fraction=") + GetParam();
+  const auto r = run("collision_frequency", {set.c_str(), "collision.scheme=probability"});
+  EXPECT_TRUE(r.passed) << r.description;
+}
+INSTANTIATE_TEST_SUITE_P(SolidsFractions, CollisionFrequency, ::testing::Values("0.001", "0.01", "0.05"));
+
+// 2. Haff's law, e = 0.6 (fast set; 0.8 and 0.95 are in the long set). 3 % over 10 tau0:
+// the Sonine correction of the homogeneous cooling state changes the cooling rate by
+// 3 a2/16 = 0.45 % at e = 0.6 (van Noije & Ernst 1998), i.e. theta by ~0.8 % at 10 tau0, and
+// the sampling error of theta with 2e4 parcels is sqrt(2/(3N)) = 0.6 %.
+TEST(Haff, CoolingFollowsHaffsLawAtE06) {
+  const auto r = run("haff");
+  EXPECT_TRUE(r.passed) << r.description;
+}
+
+// 3. Maxwellian: 2e5 parcels, kurtosis standard error sqrt(24/N) = 0.011 per component, so
+// +-0.05 is 4.5 sigma; the start is uniform (kurtosis 1.8), so passing needs real relaxation.
+TEST(Maxwellian, UniformStartRelaxesToGaussianKurtosis) {
+  const auto r = run("maxwellian");
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_NEAR(r.measured, 3.0, 0.05);
+}
+
+// 5. Terminal velocity for every drag law except none, 100 um (Re ~ 1-10): 60 relaxation
+// times leave e^-60 of the initial deficit, so the only error is the integrator's; 0.5 %.
+class Terminal : public ::testing::TestWithParam<const char*> {};
+TEST_P(Terminal, ReachesTheDragLawsTerminalVelocity) {
+  const std::string set = std::string("particles.drag.model=") + GetParam();
+  const auto r = run("terminal_velocity", {set.c_str()});
+  EXPECT_TRUE(r.passed) << r.description;
+}
+INSTANTIATE_TEST_SUITE_P(Laws, Terminal, ::testing::Values("di_felice", "beetstra", "wen_yu", "stokes"));
+
+// 5b. Stokes' law at Re = 5e-6 within 5 % (di_felice's own limit is 0.96 Stokes).
+class StokesSettling : public ::testing::TestWithParam<const char*> {};
+TEST_P(StokesSettling, BaseCaseParticleSettlesAtStokesVelocity) {
+  const std::string set = std::string("particles.drag.model=") + GetParam();
+  const auto r = run("stokes_settling", {set.c_str()});
+  EXPECT_TRUE(r.passed) << r.description;
+}
+INSTANTIATE_TEST_SUITE_P(Laws, StokesSettling, ::testing::Values("di_felice", "beetstra", "wen_yu", "stokes"));
+
+TEST(VerificationApi, UnknownNameIsAnError) {
+  Config cfg = input("haff");
+  EXPECT_THROW(runVerification("no_such_case", cfg), std::invalid_argument);
+}
+
+}  // namespace
