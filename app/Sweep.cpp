@@ -344,6 +344,95 @@ int runSweepCase(const SweepSpec& spec, std::size_t index, const std::string& ri
   return code;
 }
 
+namespace {
+
+/// Numeric leaves of a JSON object as "prefix.section.key" -> value.
+void flattenNumbers(const json& j, const std::string& prefix, std::map<std::string, double>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) flattenNumbers(*it, key, out);
+    else if (it->is_number()) out[key] = it->get<double>();
+  }
+}
+
+json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return json::object();
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return json::object();
+  }
+}
+
+// Headline columns of results.md, in this order, where the cases have them.
+const std::vector<std::string> HEADLINE = {
+    "run.mean_solids_fraction", "post.profiles.mean_solids_fraction",
+    "post.agglomerates.centre_mean_frequency_hz", "post.agglomerates.wall_mean_frequency_hz",
+    "post.agglomerates.centre_mean_time_fraction", "post.agglomerates.wall_mean_time_fraction",
+    "post.velocity_statistics.centre_granular_temperature", "post.velocity_statistics.wall_granular_temperature",
+    "post.collision_frequency.ratio_low_concentration", "post.collision_frequency.ratio_high_concentration",
+    "run.bond_number", "run.agglomerate_number", "run.agglomeration_rate", "run.wall_time_s"};
+
+}  // namespace
+
+void writeSweepTable(const SweepSpec& spec) {
+  const json manifest = readManifest(spec.output);
+  std::vector<std::map<std::string, double>> rows;
+  std::vector<std::string> columns;
+  for (const auto& c : spec.cases) {
+    std::map<std::string, double> row;
+    const fs::path dir = spec.output / c.name;
+    flattenNumbers(readJson(dir / "summary.json"), "run", row);
+    flattenNumbers(readJson(dir / "post" / "summary.json"), "post", row);
+    for (const auto& [k, v] : row) {
+      if (std::find(columns.begin(), columns.end(), k) == columns.end()) columns.push_back(k);
+    }
+    rows.push_back(std::move(row));
+  }
+  std::sort(columns.begin(), columns.end());
+  auto cell = [](const std::map<std::string, double>& row, const std::string& k) {
+    const auto it = row.find(k);
+    return it == row.end() ? std::string() : fmt::format("{:.4g}", it->second);
+  };
+  auto state = [&](const SweepCase& c) {
+    const auto& e = manifest["cases"][c.name];
+    return e.contains("state") ? e["state"].get<std::string>() : std::string("pending");
+  };
+  std::string csv = "case,state";
+  for (const auto& k : spec.swept_keys) csv += "," + k;
+  for (const auto& k : columns) csv += "," + k;
+  csv += "\n";
+  std::string md = "| case | state |";
+  std::string rule = "|---|---|";
+  std::vector<std::string> headline;
+  for (const auto& k : spec.swept_keys) { md += " " + k + " |"; rule += "---|"; }
+  for (const auto& k : HEADLINE) {
+    if (std::find(columns.begin(), columns.end(), k) != columns.end()) {
+      headline.push_back(k);
+      md += " " + k + " |";
+      rule += "---|";
+    }
+  }
+  md += "\n" + rule + "\n";
+  for (std::size_t r = 0; r < spec.cases.size(); ++r) {
+    const SweepCase& c = spec.cases[r];
+    std::map<std::string, std::string> inputs(c.overrides.begin(), c.overrides.end());
+    csv += fmt::format("{},{}", c.name, state(c));
+    md += fmt::format("| {} | {} |", c.name, state(c));
+    for (const auto& k : spec.swept_keys) {
+      csv += fmt::format(",{}", inputs[k]);
+      md += fmt::format(" {} |", inputs[k]);
+    }
+    for (const auto& k : columns) csv += fmt::format(",{}", cell(rows[r], k));
+    for (const auto& k : headline) md += fmt::format(" {} |", cell(rows[r], k));
+    csv += "\n";
+    md += "\n";
+  }
+  core::writeFileAtomically(spec.output / "results.csv", csv);
+  core::writeFileAtomically(spec.output / "results.md", md);
+}
+
 void printSweepPlan(const SweepSpec& spec) {
   std::printf("sweep %s: base %s, %zu cases, output %s\n", spec.file.c_str(), spec.base.c_str(), spec.cases.size(),
               spec.output.c_str());

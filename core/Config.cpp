@@ -41,8 +41,20 @@ struct Config::State {
 
 namespace {
 
+// Paths are dotted ("particles.drag.model"); a key that itself contains dots (the axes of
+// a sweep: "cohesion.hamaker") keeps them as ESCAPED_DOT inside a path.
+constexpr char ESCAPED_DOT = '\x1f';
+
 std::string join(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
+  std::string k(key);
+  std::replace(k.begin(), k.end(), '.', ESCAPED_DOT);
+  return path.empty() ? k : path + "." + k;
+}
+
+/// The path as a user writes it.
+std::string shown(std::string path) {
+  std::replace(path.begin(), path.end(), ESCAPED_DOT, '.');
+  return path;
 }
 
 std::vector<std::string> split(std::string_view path) {
@@ -50,7 +62,7 @@ std::vector<std::string> split(std::string_view path) {
   std::size_t start = 0;
   while (start <= path.size()) {
     const auto dot = path.find('.', start);
-    out.emplace_back(path.substr(start, dot == std::string_view::npos ? dot : dot - start));
+    out.push_back(shown(std::string(path.substr(start, dot == std::string_view::npos ? dot : dot - start))));
     if (dot == std::string_view::npos) break;
     start = dot + 1;
   }
@@ -193,7 +205,7 @@ void Config::checkAllKeysUsed() const {
     auto add = [&](const std::string& full) {
       if (parent.empty() ? true : full.rfind(parent + ".", 0) == 0) {
         const std::string rest = parent.empty() ? full : full.substr(parent.size() + 1);
-        names.insert(rest.substr(0, rest.find('.')));
+        names.insert(shown(rest.substr(0, rest.find('.'))));
       }
     };
     for (const auto& [p, r] : s.records) add(p);
@@ -219,11 +231,11 @@ void Config::checkAllKeysUsed() const {
       }
       std::vector<std::string> names(valid.begin(), valid.end());
       const std::string where = s.overridden.count(full)
-                                    ? fmt::format("--set {}", full)
+                                    ? fmt::format("--set {}", shown(full))
                                     : fmt::format("{}:{}:{}", s.source, it->first.Mark().line + 1,
                                                   it->first.Mark().column + 1);
-      throw ConfigError(fmt::format("{}: unknown key '{}'{} Valid keys{}: {}", where, full, hint,
-                                    path.empty() ? "" : " in '" + path + "'",
+      throw ConfigError(fmt::format("{}: unknown key '{}'{} Valid keys{}: {}", where, shown(full), hint,
+                                    path.empty() ? "" : " in '" + shown(path) + "'",
                                     names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "))));
     }
   };
@@ -272,7 +284,7 @@ std::string Config::reference() const {
   std::string out = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const auto& path : m_state->order) {
     const Record& r = m_state->records.at(path);
-    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", path, r.unit.empty() ? "–" : r.unit,
+    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", shown(path), r.unit.empty() ? "–" : r.unit,
                        r.def.empty() ? "required" : "`" + r.def + "`", r.allowed, r.doc);
   }
   return out;
@@ -287,7 +299,7 @@ Node::Node(std::shared_ptr<Config::State> state, std::string path)
 
 std::string Node::location(std::string_view key) const {
   const std::string full = key.empty() ? m_path : join(m_path, key);
-  if (m_state->overridden.count(full)) return "--set " + full;
+  if (m_state->overridden.count(full)) return "--set " + shown(full);
   // The mark of the key itself, found by looking it up in its parent map.
   YAML::Node parent = lookup(m_state->doc, m_path);
   if (!key.empty() && parent.IsMap()) {
@@ -307,7 +319,7 @@ std::string Node::location(std::string_view key) const {
 
 void Node::fail(std::string_view key, const std::string& message) const {
   const std::string full = key.empty() ? m_path : join(m_path, key);
-  throw ConfigError(fmt::format("{}: {}: {}", location(key), full, message));
+  throw ConfigError(fmt::format("{}: {}: {}", location(key), shown(full), message));
 }
 
 bool Node::has(std::string_view key) const {

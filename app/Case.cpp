@@ -1,0 +1,62 @@
+#include "app/Case.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "agglomeration/CollisionRules.hpp"
+#include "dsmc/CollisionSchemes.hpp"
+#include "dsmc/drag/DragLaws.hpp"
+
+namespace riser::app {
+
+Case Case::load(const std::string& path, const std::vector<std::string>& overrides) {
+  core::Config config = core::Config::fromFile(path);
+  for (const auto& o : overrides) config.set(o);
+  return fromConfig(std::move(config), path);
+}
+
+Case Case::fromConfig(core::Config config, const std::string& source) {
+  Case c(std::move(config));
+  c.source = source;
+  const core::Node root = c.config.root();
+  c.run = RunSettings::fromYaml(root.child("run"));
+  c.particles = dsmc::ParticleParams::fromYaml(root.child("particles"));
+  c.drag = dsmc::makeDragLaw(root.child("particles").child("drag"));
+  c.grid = core::Grid::fromYaml(root.child("geometry"), c.particles.diameter);
+  c.boundaries = core::Boundaries::fromYaml(root.child("boundaries"));
+  const core::Node gas = root.child("gas");
+  c.gas_model = gas.choice("model", {"kfix", "none"}, "kfix",
+                           "kfix: the porosity-weighted SIMPLEC solver; none: quiescent gas (verification boxes)");
+  c.gas = gas::GasParams::fromYaml(gas);
+  c.coupling = gas.choice("coupling", {"explicit", "implicit"}, "explicit",
+                          "drag source on the gas: explicit (exact momentum exchange) or implicit in u_g");
+  c.cohesion = agglomeration::CohesionParams::fromYaml(root.child("cohesion"));
+  const core::Node collision = root.child("collision");
+  c.collision = dsmc::CollisionParams::fromYaml(collision);
+  c.scheme = dsmc::makeCollisionScheme(collision);
+  const agglomeration::ParticleMaterial material{c.particles.density, c.particles.diameter, c.particles.restitution};
+  c.rule = agglomeration::makeCollisionRule(root.child("agglomeration"), c.cohesion, material);
+  c.post = postproc::PostOptions::fromYaml(root.child("postproc"));
+
+  // Checks across sections.
+  c.substeps();
+  if (c.gas_model == "kfix" && c.gas.time_step > c.run.sample_interval) {
+    root.child("run").fail("sample_interval", "must not be shorter than gas.time_step");
+  }
+  c.config.checkAllKeysUsed();
+  return c;
+}
+
+int Case::substeps() const {
+  const double ratio = gas.time_step / particles.time_step;
+  const long n = std::lround(ratio);
+  if (n < 1 || std::abs(ratio - n) > 1e-6 * ratio) {
+    config.root().child("particles").fail(
+        "time_step", fmt::format("gas.time_step ({:g} s) must be a whole multiple of particles.time_step ({:g} s)",
+                                 gas.time_step, particles.time_step));
+  }
+  return static_cast<int>(n);
+}
+
+}  // namespace riser::app

@@ -1,0 +1,55 @@
+#pragma once
+/// \file A case: the validated configuration of one run and every model it selects.
+///
+/// Case::load() reads every section through the modules' own fromYaml functions and model
+/// registries, then rejects any key nobody read, so a typo anywhere is an error with its
+/// line before a long run starts. The models are built here (they read their keys when
+/// built) and handed to the Simulation.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agglomeration/CohesionParams.hpp"
+#include "agglomeration/CollisionRule.hpp"
+#include "app/RunSettings.hpp"
+#include "core/Boundaries.hpp"
+#include "core/Config.hpp"
+#include "core/Grid.hpp"
+#include "dsmc/CollisionOperator.hpp"
+#include "dsmc/CollisionScheme.hpp"
+#include "dsmc/ParticleParams.hpp"
+#include "dsmc/drag/DragLaw.hpp"
+#include "gas/GasParams.hpp"
+#include "postproc/PostOptions.hpp"
+
+namespace riser::app {
+
+struct Case {
+  explicit Case(core::Config cfg) : config(std::move(cfg)) {}
+  core::Config config;
+  std::string source;      ///< configuration file
+  RunSettings run;
+  core::Grid grid;
+  core::Boundaries boundaries;
+  std::string gas_model;   ///< kfix (the solver) | none (quiescent gas)
+  gas::GasParams gas;
+  dsmc::ParticleParams particles;
+  std::string coupling;    ///< explicit | implicit (drag source on the gas)
+  agglomeration::CohesionParams cohesion;
+  dsmc::CollisionParams collision;
+  postproc::PostOptions post;
+  std::unique_ptr<dsmc::DragLaw> drag;
+  std::unique_ptr<dsmc::CollisionScheme> scheme;
+  std::unique_ptr<agglomeration::CollisionRule> rule;
+
+  /// Loads `path`, applies the `--set` overrides, validates everything (ConfigError).
+  static Case load(const std::string& path, const std::vector<std::string>& overrides);
+  /// The same from YAML text (tests).
+  static Case fromConfig(core::Config config, const std::string& source);
+
+  /// Particle sub-steps per gas step (gas.time_step / particles.time_step, a whole number).
+  int substeps() const;
+};
+
+}  // namespace riser::app

@@ -1,0 +1,210 @@
+#include "app/Commands.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+
+#include "agglomeration/Hamaker.hpp"
+#include "app/Case.hpp"
+#include "app/Derived.hpp"
+#include "app/Simulation.hpp"
+#include "app/Sweep.hpp"
+#include "core/RunOutput.hpp"
+#include "postproc/RunPost.hpp"
+
+namespace riser::app {
+namespace fs = std::filesystem;
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("riser") : self.string();
+}
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+std::shared_ptr<spdlog::logger> runLogger(const fs::path& dir) {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "run.log").string(), true);
+  auto log = std::make_shared<spdlog::logger>("riser", spdlog::sinks_init_list{console, file});
+  log->set_pattern("[%Y-%m-%d %H:%M:%S] [%l] %v");
+  log->flush_on(spdlog::level::info);
+  return log;
+}
+
+void writeRunAttributes(core::RunOutput& out, const Case& c) {
+  const auto& p = c.particles;
+  out.attributes("particles", {{"diameter", p.diameter}, {"density", p.density}, {"real_per_parcel", p.real_per_parcel},
+                               {"restitution", p.restitution}, {"wall_restitution", p.wall_restitution},
+                               {"time_step", p.time_step}});
+  out.attributes("gas", {{"density", c.gas.density}, {"viscosity", c.gas.viscosity}, {"time_step", c.gas.time_step}});
+}
+
+nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, const Simulation& sim,
+                           const std::string& status) {
+  const auto& b = sim.balance();
+  nlohmann::json j;
+  j["status"] = status;
+  j["simulated_time_s"] = t.simulated_time;
+  j["wall_time_s"] = t.wall_time;
+  j["gas_steps"] = t.gas_steps;
+  j["particle_steps"] = t.particle_steps;
+  j["parcel_steps"] = t.parcel_steps;
+  j["parcel_steps_per_second"] = t.wall_time > 0 ? t.parcel_steps / t.wall_time : 0.0;
+  j["threads"] = omp_get_max_threads();
+  j["parcels_final"] = sim.parcels().size();
+  j["parcels_initial"] = b.initial;
+  j["parcels_injected"] = b.injected;
+  j["parcels_exited"] = b.exited_top + b.exited_bottom;
+  j["particle_balance_error"] = static_cast<double>(b.expectedResident()) - static_cast<double>(sim.parcels().size());
+  j["collisions"] = t.collisions;
+  j["agglomerating_collisions"] = t.agglomerating;
+  j["agglomerating_fraction"] = t.collisions ? static_cast<double>(t.agglomerating) / t.collisions : 0.0;
+  j["mean_solids_fraction"] = t.mean_solids_fraction;
+  for (const auto& [name, text] : d.lines()) j["derived"][name] = std::stod(text.substr(0, text.find(' ')));
+  j["bond_number"] = d.bond_number;
+  j["agglomerate_number"] = d.agglomerate_number;
+  j["critical_velocity"] = d.critical_velocity_eq14;
+  j["config"] = c.source;
+  return j;
+}
+
+}  // namespace
+
+int commandRun(const RunOptions& options) {
+  if (!options.restart.empty()) {
+    std::fprintf(stderr, "error: --restart: checkpoint/restart is not available yet (tracked in the coupled-riser issue)\n");
+    return EXIT_BAD_INPUT;
+  }
+  Case c = Case::load(options.config, options.overrides);
+  const int threads = options.threads.value_or(c.run.threads);
+  if (threads > 0) omp_set_num_threads(threads);
+  const fs::path dir = options.out.empty() ? fs::path("runs") / fs::path(options.config).stem() : fs::path(options.out);
+  const Derived derived = Derived::of(c);
+  core::RunOutput out(dir, c.grid, options.overwrite);
+  auto log = runLogger(dir);
+  out.writeConfig(c.config.resolvedYaml(), c.config.sourceText(), c.source);
+  writeRunAttributes(out, c);
+  log->info("riser-dsmc {}: {} -> {}", RISER_VERSION, c.source, dir.string());
+  log->info("grid {} x {} ({} x {} m, depth {:.3g} m), gas {} dt {:.3g} s, particles dt {:.3g} s ({} sub-steps), "
+            "{} threads, end {:.4g} s",
+            c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
+            c.particles.time_step, c.substeps(), omp_get_max_threads(), c.run.end_time);
+  for (const auto& [name, text] : derived.lines()) log->info("  {} = {}", name, text);
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  Simulation sim(c);
+  core::Progress progress(stderr, 0.0, c.run.end_time);
+  RunTotals totals;
+  std::string status = "completed";
+  try {
+    totals = sim.run(out, &progress, g_stop);
+  } catch (const BlowUp& e) {
+    log->error("run stopped: {}", e.what());
+    out.finish(core::RunStatus::Failed, e.what());
+    core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, "failed").dump(2) + "\n");
+    log->error("everything up to the last sample is kept in {}", (dir / "run.h5").string());
+    return EXIT_RUN_FAILED;
+  }
+  if (g_stop.load()) status = "interrupted";
+  out.finish(status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
+             status == "completed" ? "" : "stopped by a signal");
+  core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
+  log->info("{}: {:.4g} s simulated in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
+            status, totals.simulated_time, totals.wall_time,
+            totals.wall_time > 0 ? totals.parcel_steps / totals.wall_time : 0.0, totals.collisions, totals.agglomerating);
+  if (status != "completed") return EXIT_RUN_FAILED;
+  if (c.run.post && !options.no_post) {
+    const auto summary = postproc::runPost(dir.string(), c.post);
+    log->info("post-processing: {} analyses, {} files in {}{}", summary.analyses.size(), summary.files.size(),
+              summary.output_dir, summary.figures ? " (with figures)" : " (figures skipped)");
+    for (const auto& note : summary.notes) log->info("  note: {}", note);
+  }
+  std::printf("results: %s\n", dir.c_str());
+  return EXIT_OK;
+}
+
+int commandConfig(const ConfigOptions& options) {
+  Case c = Case::load(options.config, options.overrides);
+  if (options.reference) {
+    std::fputs(c.config.reference().c_str(), stdout);
+    return EXIT_OK;
+  }
+  std::printf("# Resolved configuration of %s (SI units; '# default' marks values not in the file)\n", c.source.c_str());
+  std::fputs(c.config.resolvedYaml().c_str(), stdout);
+  std::printf("\n# Derived quantities\nderived:\n");
+  for (const auto& [name, text] : Derived::of(c).lines()) std::printf("  %s: %s\n", name.c_str(), text.c_str());
+  return EXIT_OK;
+}
+
+int commandHamaker(const HamakerOptions& options) {
+  const auto& p = options.params;
+  if (!(p.dielectric >= 1.0 && p.refractive_index >= 1.0 && p.absorption_frequency > 0 && p.temperature > 0)) {
+    std::fprintf(stderr, "error: need dielectric >= 1, refractive index >= 1, absorption frequency > 0 Hz, temperature > 0 K\n");
+    return EXIT_BAD_INPUT;
+  }
+  const double zero = agglomeration::lifshitzZeroFrequencyTerm(p);
+  const double dispersion = agglomeration::lifshitzDispersionTerm(p);
+  std::printf("Hamaker constant (seed 000 Eq. 22, Planck's h): %.4g J\n", agglomeration::lifshitzHamaker(p));
+  std::printf("  zero-frequency (Keesom + Debye) term: %.4g J\n", zero);
+  std::printf("  dispersion (London) term:              %.4g J\n", dispersion);
+  return EXIT_OK;
+}
+
+int commandPost(const PostCliOptions& options) {
+  postproc::PostOptions post;
+  if (options.sigma_factor) post.sigma_factor = *options.sigma_factor;
+  if (options.window.size() == 2) {
+    post.window_start = options.window[0];
+    post.window_end = options.window[1];
+  }
+  post.figures = !options.no_figures;
+  const auto summary = postproc::runPost(options.run_dir, post);
+  std::printf("post-processed %s (status %s%s), window %.4g .. %.4g s, %zu frames, %zu parcel snapshots\n",
+              summary.input.c_str(), summary.run_status.c_str(), summary.incomplete_run ? ", incomplete" : "",
+              summary.t0, summary.t1, summary.frames, summary.parcel_snapshots);
+  for (const auto& note : summary.notes) std::printf("  note: %s\n", note.c_str());
+  std::printf("results in %s (%zu files%s)\n", summary.output_dir.c_str(), summary.files.size(),
+              summary.figures ? ", with figures" : ", no figures");
+  return EXIT_OK;
+}
+
+int commandSweep(const SweepOptions& options) {
+  const SweepSpec spec = SweepSpec::load(options.file);
+  if (options.dry_run) {
+    printSweepPlan(spec);
+    return EXIT_OK;
+  }
+  if (!options.slurm_script.empty()) {
+    writeSlurmScript(spec, options.slurm_script, selfExecutable());
+    std::printf("wrote %s: a job array of %zu cases; submit with sbatch %s\n", options.slurm_script.c_str(),
+                spec.cases.size(), options.slurm_script.c_str());
+    return EXIT_OK;
+  }
+  if (options.case_index) return runSweepCase(spec, *options.case_index, selfExecutable(), options.threads);
+  if (options.jobs < 1) {
+    std::fprintf(stderr, "error: -j must be at least 1\n");
+    return EXIT_BAD_INPUT;
+  }
+  const int failed = runSweep(spec, {options.jobs, options.resume, selfExecutable()});
+  std::printf("sweep finished: %zu cases, %d failed; table in %s\n", spec.cases.size(), failed,
+              (spec.output / "results.md").c_str());
+  return failed == 0 ? EXIT_OK : EXIT_RUN_FAILED;
+}
+
+}  // namespace riser::app

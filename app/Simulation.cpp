@@ -1,0 +1,226 @@
+#include "app/Simulation.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+
+namespace riser::app {
+namespace {
+
+long stepsIn(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
+
+}  // namespace
+
+namespace {
+
+/// The particle phase of a case; takes the case's drag law and collision scheme.
+dsmc::ParticlePhaseSetup particleSetup(Case& c) {
+  dsmc::ParticlePhaseSetup s;
+  s.grid = c.grid;
+  s.sides = c.boundaries;
+  s.particles = c.particles;
+  s.collision = c.collision;
+  s.drag = std::move(c.drag);
+  s.scheme = std::move(c.scheme);
+  s.rule = c.rule.get();
+  s.cohesion = c.cohesion.force_law.get();
+  s.gravity = Eigen::Vector2d(0.0, -c.gas.gravity);
+  s.seed = c.run.seed;
+  return s;
+}
+
+}  // namespace
+
+Simulation::Simulation(Case& c)
+    : m_case(c),
+      m_grid(c.grid),
+      m_gas(makeGasPhase(c.gas_model, c.grid, c.boundaries, c.gas)),
+      m_particles(particleSetup(c)) {
+  const std::size_t cells = m_grid.cells();
+  m_porosity.assign(cells, 1.0);
+  m_beta.assign(cells, 0.0);
+  m_sx.assign(cells, 0.0);
+  m_sy.assign(cells, 0.0);
+  m_particles.placeInitial();
+  // A parcel faster than this is a blow-up, not physics (risers run at a few m/s).
+  m_max_speed = std::max(50.0, 50.0 * c.boundaries.bottom.gas_velocity);
+  m_particles.porosity(m_porosity);
+  m_gas->setPorosity(m_porosity);
+}
+
+void Simulation::gasStep() {
+  const double dt = m_case.gas.time_step;
+  const std::uint64_t steps_before = m_particles.stepIndex();
+  const double parcels_before = static_cast<double>(m_particles.parcels().size());
+  m_particles.advance(m_gas->view(), dt);
+  // Parcel-steps for the throughput figure: parcels at the start of the gas step times its sub-steps.
+  m_parcel_steps += parcels_before * static_cast<double>(m_particles.stepIndex() - steps_before);
+  m_particles.porosity(m_porosity);
+  m_gas->setPorosity(m_porosity);
+  // seed 000 Eq. (3): the gas receives minus the drag the parcels received.
+  m_particles.interphaseCoupling(m_beta, m_sx, m_sy, m_case.coupling == "implicit");
+  m_gas->setInterphaseCoupling(m_beta, m_sx, m_sy);
+  try {
+    m_last_gas = m_gas->advance(dt);
+  } catch (const std::runtime_error& e) {
+    throw BlowUp(fmt::format("gas solver failed at step {} (t = {:.6g} s): {}", m_gas_steps, m_time, e.what()));
+  }
+  ++m_gas_steps;
+  m_time = static_cast<double>(m_gas_steps) * dt;
+}
+
+void Simulation::checkParcels() const {
+  const dsmc::Parcels& parcels = m_particles.parcels();
+  const auto u = parcels.u(), v = parcels.v(), w = parcels.w();
+  for (std::size_t k = 0; k < parcels.size(); ++k) {
+    const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+    if (!(speed2 <= m_max_speed * m_max_speed)) {
+      const double x = parcels.x()[k], y = parcels.y()[k];
+      throw BlowUp(fmt::format("parcel {} at (x = {:.4g} m, y = {:.4g} m, cell i = {}, j = {}) has velocity "
+                               "({:.4g}, {:.4g}, {:.4g}) m/s (limit {:.3g} m/s) at gas step {} (t = {:.6g} s)",
+                               parcels.id()[k], x, y, m_grid.column(x), m_grid.row(y), u[k], v[k], w[k],
+                               m_max_speed, m_gas_steps, m_time));
+    }
+  }
+}
+
+void Simulation::declareOutputs(core::RunOutput& out) const {
+  for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
+           {"parcels", "count"}, {"injected", "count"}, {"exited", "count"}, {"mass_in", "kg"}, {"mass_out", "kg"},
+           {"collisions", "count"}, {"agglomerating_collisions", "count"}, {"kinetic_energy", "J"},
+           {"gas_iterations", "count"}, {"gas_residual", "1"}}) {
+    out.addSeries(name, units);
+  }
+  for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
+           {"solids_fraction", "1"}, {"gas_velocity_x", "m/s"}, {"gas_velocity_y", "m/s"}, {"pressure", "Pa"},
+           {"parcel_count", "count"}, {"solids_velocity_x", "m/s"}, {"solids_velocity_y", "m/s"},
+           {"solids_velocity_z", "m/s"}, {"solids_velocity_var_x", "m^2/s^2"}, {"solids_velocity_var_y", "m^2/s^2"},
+           {"solids_velocity_var_z", "m^2/s^2"}, {"granular_temperature", "m^2/s^2"}, {"collisions", "count"},
+           {"agglomerating_collisions", "count"}, {"parcel_steps", "count"}}) {
+    out.addField(name, units);
+  }
+}
+
+void Simulation::writeSeries(core::RunOutput& out) {
+  const auto& b = m_particles.balance();
+  const auto& c = m_particles.collisions().counters();
+  out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles.parcels().size())},
+                            {"injected", static_cast<double>(b.injected)},
+                            {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
+                            {"mass_in", b.mass_in},
+                            {"mass_out", b.mass_out},
+                            {"collisions", static_cast<double>(c.total_collisions)},
+                            {"agglomerating_collisions", static_cast<double>(c.total_agglomerating)},
+                            {"kinetic_energy", m_particles.kineticEnergy()},
+                            {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
+                            {"gas_residual", m_last_gas.residual}});
+}
+
+void Simulation::writeFields(core::RunOutput& out) {
+  const std::size_t cells = m_grid.cells();
+  // Per-cell parcel statistics: count, mean and variance of each velocity component,
+  // weighted by real particles (all parcels of a run carry the same weight).
+  std::vector<double> count(cells, 0.0), weight(cells, 0.0), mean[3], var[3];
+  for (int k = 0; k < 3; ++k) {
+    mean[k].assign(cells, 0.0);
+    var[k].assign(cells, 0.0);
+  }
+  const dsmc::Parcels& parcels = m_particles.parcels();
+  const auto x = parcels.x(), y = parcels.y(), w = parcels.weight();
+  const std::span<const double> vel[3] = {parcels.u(), parcels.v(), parcels.w()};
+  for (std::size_t p = 0; p < parcels.size(); ++p) {
+    const std::size_t c = m_grid.index(m_grid.column(x[p]), m_grid.row(y[p]));
+    count[c] += 1.0;
+    weight[c] += w[p];
+    for (int k = 0; k < 3; ++k) mean[k][c] += w[p] * vel[k][p];
+  }
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t c = 0; c < cells; ++c) mean[k][c] = weight[c] > 0 ? mean[k][c] / weight[c] : 0.0;
+  }
+  for (std::size_t p = 0; p < parcels.size(); ++p) {
+    const std::size_t c = m_grid.index(m_grid.column(x[p]), m_grid.row(y[p]));
+    for (int k = 0; k < 3; ++k) var[k][c] += w[p] * (vel[k][p] - mean[k][c]) * (vel[k][p] - mean[k][c]);
+  }
+  std::vector<double> theta(cells, 0.0), solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells), steps(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    // Unbiased sample variance: weighted sum of squares / weight x n / (n - 1).
+    const double bessel = count[c] >= 2 ? count[c] / (count[c] - 1.0) : 0.0;
+    for (int k = 0; k < 3; ++k) var[k][c] = count[c] >= 2 ? bessel * var[k][c] / weight[c] : 0.0;
+    theta[c] = (var[0][c] + var[1][c] + var[2][c]) / 3.0;  // seed 001 Eq. (6)
+    solids[c] = 1.0 - m_porosity[c];
+  }
+  m_gas->cellVelocity(gx, gy);
+  const auto& counters = m_particles.collisions().counters();
+  for (std::size_t c = 0; c < cells; ++c) {
+    coll[c] = static_cast<double>(counters.collisions[c]);
+    aggl[c] = static_cast<double>(counters.agglomerating[c]);
+    steps[c] = static_cast<double>(counters.parcel_steps[c]);
+  }
+  out.appendFields(m_time, {{"solids_fraction", solids}, {"gas_velocity_x", gx}, {"gas_velocity_y", gy},
+                            {"pressure", m_gas->view().pressure}, {"parcel_count", count},
+                            {"solids_velocity_x", mean[0]}, {"solids_velocity_y", mean[1]},
+                            {"solids_velocity_z", mean[2]}, {"solids_velocity_var_x", var[0]},
+                            {"solids_velocity_var_y", var[1]}, {"solids_velocity_var_z", var[2]},
+                            {"granular_temperature", theta}, {"collisions", coll},
+                            {"agglomerating_collisions", aggl}, {"parcel_steps", steps}});
+  m_particles.collisions().resetCounters();
+  double mean_solids = 0.0;
+  for (double s : solids) mean_solids += s;
+  m_solids_fraction_samples.push_back(mean_solids / static_cast<double>(cells));
+}
+
+void Simulation::writeParcels(core::RunOutput& out) const {
+  const dsmc::Parcels& parcels = m_particles.parcels();
+  const std::size_t n = parcels.size();
+  std::vector<double> ids(n), agglomerate(n, -1.0);
+  for (std::size_t k = 0; k < n; ++k) ids[k] = static_cast<double>(parcels.id()[k]);
+  out.appendParcels(m_time, {{"x", "m", parcels.x()}, {"y", "m", parcels.y()}, {"u", "m/s", parcels.u()},
+                             {"v", "m/s", parcels.v()}, {"w", "m/s", parcels.w()},
+                             {"diameter", "m", parcels.diameter()}, {"id", "1", ids},
+                             {"agglomerate", "1", agglomerate}});
+}
+
+RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop) {
+  const RunSettings& rs = m_case.run;
+  const double dt = m_case.gas.time_step;
+  const long end_step = std::lround(rs.end_time / dt);
+  const long series_every = stepsIn(rs.series_interval, dt);
+  const long fields_every = stepsIn(rs.sample_interval, dt);
+  const long parcels_every = rs.parcel_snapshot_interval > 0 ? stepsIn(rs.parcel_snapshot_interval, dt) : 0;
+  declareOutputs(out);
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto sample = [&](long step) {
+    if (step % series_every == 0) writeSeries(out);
+    if (step % fields_every == 0) writeFields(out);
+    if (parcels_every > 0 && step % parcels_every == 0) writeParcels(out);
+    if (step % series_every == 0 || step % fields_every == 0) out.flush();
+  };
+  sample(0);
+  while (static_cast<long>(m_gas_steps) < end_step && !stop.load()) {
+    gasStep();
+    const long step = static_cast<long>(m_gas_steps);
+    if (step % series_every == 0) checkParcels();
+    sample(step);
+    if (progress) progress->update(m_time, step, static_cast<long>(m_particles.parcels().size()));
+  }
+  if (progress) progress->done();
+  RunTotals t;
+  t.simulated_time = m_time;
+  t.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  t.gas_steps = m_gas_steps;
+  t.particle_steps = m_particles.stepIndex();
+  t.parcel_steps = m_parcel_steps;
+  t.collisions = m_particles.collisions().counters().total_collisions;
+  t.agglomerating = m_particles.collisions().counters().total_agglomerating;
+  const std::size_t half = m_solids_fraction_samples.size() / 2;
+  double sum = 0.0;
+  for (std::size_t k = half; k < m_solids_fraction_samples.size(); ++k) sum += m_solids_fraction_samples[k];
+  t.mean_solids_fraction = m_solids_fraction_samples.size() > half ? sum / (m_solids_fraction_samples.size() - half) : 0.0;
+  return t;
+}
+
+}  // namespace riser::app

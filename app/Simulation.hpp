@@ -1,0 +1,78 @@
+#pragma once
+/// \file The coupled run: gas steps, particle sub-steps (collide, push, walls, inject),
+/// two-way coupling, sampling into the run output, blow-up detection and interruption.
+///
+/// One gas step of length Δt_g holds n = Δt_g/Δt_p particle sub-steps, each
+///   sort by DSMC bin → collide (DSMC) → cohesive force → push in the frozen gas (exact
+///   exponential drag, seed 000 Eq. 6) → walls/outlet → inlet,
+/// after which the porosity (Eqs. 12–13) and the drag exchanged during the step (Eq. 3)
+/// are handed to the gas, which then advances one implicit SIMPLEC step (Eqs. 1–5).
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/Case.hpp"
+#include "app/GasPhase.hpp"
+#include "core/Progress.hpp"
+#include "core/RunOutput.hpp"
+#include "dsmc/ParticlePhase.hpp"
+
+namespace riser::app {
+
+/// The run went unphysical (NaN, runaway velocity, solver divergence); the message names
+/// the step, the time and the cell or parcel.
+class BlowUp : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Headline numbers of a finished run (also written to summary.json).
+struct RunTotals {
+  double simulated_time = 0.0;   ///< s
+  double wall_time = 0.0;        ///< s
+  std::uint64_t gas_steps = 0;
+  std::uint64_t particle_steps = 0;
+  double parcel_steps = 0.0;     ///< Σ parcels over particle steps
+  std::uint64_t collisions = 0;
+  std::uint64_t agglomerating = 0;
+  double mean_solids_fraction = 0.0;  ///< domain and time average over the second half of the samples
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Case& c);
+
+  /// Runs until run.end_time or until `stop` becomes true; samples into `out`.
+  /// Throws BlowUp (after the output got the last good sample).
+  RunTotals run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop);
+
+  const dsmc::Parcels& parcels() const { return m_particles.parcels(); }
+  const dsmc::ParcelBalance& balance() const { return m_particles.balance(); }
+  double time() const { return m_time; }
+
+ private:
+  void gasStep();
+  void declareOutputs(core::RunOutput& out) const;
+  void writeSeries(core::RunOutput& out);
+  void writeFields(core::RunOutput& out);
+  void writeParcels(core::RunOutput& out) const;
+  void checkParcels() const;
+
+  Case& m_case;
+  const core::Grid& m_grid;
+  std::unique_ptr<GasPhase> m_gas;
+  dsmc::ParticlePhase m_particles;
+  std::vector<double> m_porosity, m_beta, m_sx, m_sy;
+  gas::StepReport m_last_gas;
+  double m_time = 0.0;
+  std::uint64_t m_gas_steps = 0;
+  double m_parcel_steps = 0.0;
+  double m_max_speed = 0.0;  ///< runaway threshold, m/s
+  std::vector<double> m_solids_fraction_samples;
+};
+
+}  // namespace riser::app

@@ -1,0 +1,105 @@
+// The full riser schema: every shipped input validates, and malformed inputs name the
+// key, the line and what is allowed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/Case.hpp"
+#include "app/Derived.hpp"
+
+using namespace riser;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string TINY = std::string(RISER_TEST_DATA) + "/tiny_riser.yaml";
+
+std::string loadError(const std::vector<std::string>& overrides, const std::string& path = TINY) {
+  try {
+    app::Case::load(path, overrides);
+  } catch (const core::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Case, EveryShippedInputValidates) {
+  int n = 0;
+  // (inputs/verification/ holds `riser verify` cases, tested with the verification library.)
+  for (const auto& dir : {fs::path(RISER_SOURCE_DIR) / "inputs"}) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() != ".yaml" || name.rfind("sweep_", 0) == 0) continue;
+      EXPECT_NO_THROW(app::Case::load(entry.path().string(), {})) << name;
+      ++n;
+    }
+  }
+  EXPECT_GE(n, 3);
+}
+
+struct Bad {
+  std::vector<std::string> set;
+  std::vector<std::string> expected;
+};
+
+class MalformedCase : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(MalformedCase, NamesKeyAndAllowed) {
+  const std::string msg = loadError(GetParam().set);
+  ASSERT_FALSE(msg.empty());
+  for (const auto& s : GetParam().expected) EXPECT_NE(msg.find(s), std::string::npos) << msg << "\nmissing: " << s;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Riser, MalformedCase,
+    ::testing::Values(
+        Bad{{"particles.restitution=1.5"}, {"--set particles.restitution", "(0, 1]"}},
+        Bad{{"particles.wall_restitution=0"}, {"particles.wall_restitution", "(0, 1]"}},
+        Bad{{"particles.diameter=-1 um"}, {"particles.diameter", "> 0"}},
+        Bad{{"particles.time_step=3e-5"}, {"particles.time_step", "whole multiple"}},
+        Bad{{"particles.inlet.number_flux=1e6"}, {"particles.inlet.number_flux", "either mass_flux or number_flux"}},
+        Bad{{"particles.drag.model=schiller"}, {"particles.drag.model", "unknown name 'schiller'", "di_felice"}},
+        Bad{{"collision.model=lbm"}, {"collision.model", "unknown name 'lbm'", "dsmc"}},
+        Bad{{"agglomeration.model=glue"}, {"agglomeration.model", "unknown name 'glue'", "iwadate_horio"}},
+        Bad{{"gas.model=potential"}, {"gas.model", "kfix, none"}},
+        Bad{{"gas.subgrid.c_t=-0.1"}, {"gas.subgrid.c_t"}},
+        Bad{{"geometry.nx=2"}, {"geometry.nx", "[3, 100000]"}},
+        Bad{{"cohesion.hamaker=1e-19 m"}, {"cohesion.hamaker", "expected J"}},
+        Bad{{"run.sample_interval=1e-5"}, {"run.sample_interval"}},
+        Bad{{"run.end_time=-1"}, {"run.end_time", "> 0"}},
+        Bad{{"particles.densty=1600"}, {"--set particles.densty", "did you mean 'density'"}}));
+
+TEST(Case, ErrorsInTheFileCarryTheLine) {
+  const fs::path p = fs::temp_directory_path() / "riser_bad_case.yaml";
+  {
+    std::ofstream out(p);
+    out << "geometry: {width: 10 mm, height: 40 mm, nx: 10, ny: 20}\n"
+           "boundaries: {bottom: {gas_velocity: 1 m/s}}\n"
+           "particles:\n"
+           "  diameter: 1 um\n"
+           "  restitution: 1.2\n";
+  }
+  const std::string msg = loadError({}, p.string());
+  EXPECT_NE(msg.find(p.string() + ":5:3: particles.restitution"), std::string::npos) << msg;
+}
+
+// Derived quantities against hand computations (docs/seed-errata.md #1).
+TEST(Derived, BaseCaseInletAndEstimates) {
+  auto c = app::Case::load(std::string(RISER_SOURCE_DIR) + "/inputs/base_case.yaml", {});
+  const auto d = app::Derived::of(c);
+  const double m = 1600.0 * M_PI / 6.0 * 1e-18;
+  EXPECT_NEAR(d.particle_mass, m, 1e-12 * m);
+  EXPECT_NEAR(d.real_rate, 0.245 * 0.05 * 1e-6 / m, 1e-9 * d.real_rate);  // 1.462e7 1/s
+  EXPECT_NEAR(d.parcel_rate, d.real_rate / 100.0, 1e-9 * d.parcel_rate);
+  EXPECT_NEAR(d.relaxation_time, 1600.0 * 1e-12 / (18 * 1.5e-5), 1e-15);
+  // Stokes settling 5.81e-5 m/s; Di Felice's C_D at Re ~ 5e-6 is within a few % of 24/Re.
+  EXPECT_NEAR(d.terminal_velocity, (1600.0 - 1.2) * 1e-12 * 9.80665 / (18 * 1.5e-5), 0.05 * 5.8e-5);
+  EXPECT_NEAR(d.solids_fraction, 0.245 / (1600.0 * (0.46 - d.terminal_velocity)), 1e-12);
+  EXPECT_NEAR(d.critical_velocity_eq14, 0.0521, 5e-5);
+  EXPECT_NEAR(d.parcels_per_cell, 53.0, 0.5);
+}

@@ -1,0 +1,99 @@
+// The `riser` command line as a user meets it: exit status 0 / 2 / 1, messages, outputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include "core/Hdf5.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result runRiser(const std::string& args) {
+  const std::string cmd = std::string(RISER_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int raw = ::pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+const std::string TINY = std::string(RISER_TEST_DATA) + "/tiny_riser.yaml";
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  const auto v = runRiser("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.output.find("riser-dsmc "), std::string::npos);
+  for (const char* sub : {"run", "config", "post", "sweep", "hamaker"}) {
+    const auto h = runRiser(std::string(sub) + " --help");
+    EXPECT_EQ(h.status, 0) << sub;
+    EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, BadInputExitsTwoWithLocatedMessage) {
+  const auto r = runRiser("config " + TINY + " --set particles.restitution=2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--set particles.restitution: particles.restitution: value 2 is out of range"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(runRiser("config /nonexistent.yaml").status, 2);
+  EXPECT_EQ(runRiser("frobnicate").status, 2);
+}
+
+TEST(Cli, ConfigPrintsResolvedValuesAndDerivedQuantities) {
+  const auto r = runRiser("config " + std::string(RISER_SOURCE_DIR) + "/inputs/base_case.yaml");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* s : {"diameter: 1e-06  # m", "inlet_parcel_rate: 1.462e+05 1/s", "relaxation_time:",
+                        "stokes_number:", "critical_velocity_eq14: 0.0521 m/s", "expected_parcels_in_domain:",
+                        "mean_solids_fraction_estimate:", "memory_estimate:", "bond_number_riser:",
+                        "agglomerate_number_riser:"}) {
+    EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  }
+}
+
+TEST(Cli, HamakerFromLifshitz) {
+  const auto r = runRiser("hamaker --dielectric 6.14 --refractive-index 1.545 --absorption-frequency 3e15 --temperature 300");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("8.295e-20 J"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunThenPostProducesResults) {
+  const fs::path dir = fs::temp_directory_path() / "riser_cli_run";
+  const auto r = runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --set run.end_time=10ms");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "run.h5"));
+  EXPECT_TRUE(fs::exists(dir / "run.xmf"));
+  EXPECT_TRUE(fs::exists(dir / "run.log"));
+  EXPECT_TRUE(fs::exists(dir / "config.yaml"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  const auto again = runRiser("run " + TINY + " --out " + dir.string());
+  EXPECT_EQ(again.status, 1);  // refuses to overwrite a run
+  EXPECT_NE(again.output.find("already holds a run"), std::string::npos);
+  const auto post = runRiser("post " + dir.string() + " --no-figures");
+  EXPECT_EQ(post.status, 0) << post.output;
+  EXPECT_TRUE(fs::exists(dir / "post" / "summary.json"));
+}
+
+TEST(Cli, BlowUpExitsOneAndKeepsTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "riser_cli_blowup";
+  const auto r = runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --set particles.inlet.velocity=500");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("run stopped: parcel"), std::string::npos) << r.output;
+  riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
+  EXPECT_EQ(riser::core::h5::stringAttribute(f.id(), ".", "status"), "failed");
+}

@@ -1,0 +1,155 @@
+// Sweeps: Cartesian product, naming, ranges, the manifest, failures, resume and dry runs.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "app/Sweep.hpp"
+#include "core/Config.hpp"
+
+using namespace riser;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path writeSweep(const std::string& name, const std::string& body) {
+  const fs::path dir = fs::temp_directory_path() / ("riser_sweep_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(std::string(RISER_TEST_DATA) + "/tiny_riser.yaml", dir / "tiny.yaml");
+  std::ofstream(dir / "sweep.yaml") << "base: tiny.yaml\noutput: " << (dir / "out").string() << "\n" << body;
+  return dir;
+}
+
+nlohmann::json manifest(const fs::path& dir) {
+  std::ifstream in(dir / "out" / "manifest.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(Sweep, RangesAndNames) {
+  const auto lin = app::rangeValues(0.5, 0.8, 4, false);
+  EXPECT_DOUBLE_EQ(lin[1], 0.6);
+  EXPECT_DOUBLE_EQ(lin[3], 0.8);
+  const auto lg = app::rangeValues(1e-20, 1e-18, 3, true);
+  EXPECT_NEAR(lg[1], 1e-19, 1e-33);
+  EXPECT_EQ(app::caseName({{"cohesion.hamaker", "1e-19"}, {"particles.restitution", "0.5"}}),
+            "hamaker=1e-19_restitution=0.5");
+}
+
+TEST(Sweep, ProductCasesAndReplicates) {
+  const fs::path dir = writeSweep("spec", "axes:\n  cohesion.hamaker: [1e-19, 1e-18]\n"
+                                          "  particles.restitution: {from: 0.5, to: 0.8, num: 2}\n"
+                                          "cases:\n  - {particles.diameter: 2 um}\nreplicates: 2\n");
+  const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
+  ASSERT_EQ(spec.cases.size(), 10u);  // (2 x 2 + 1) x 2 replicates
+  EXPECT_EQ(spec.cases[0].name, "hamaker=1e-19_restitution=0.5_seed=1");
+  EXPECT_EQ(spec.cases[9].name, "diameter=2-um_seed=2");  // blanks are not kept in directory names
+  EXPECT_EQ(spec.swept_keys.size(), 4u);
+}
+
+TEST(Sweep, BadSweepFileHasLineNumbers) {
+  const fs::path dir = writeSweep("bad", "axis:\n  cohesion.hamaker: [1e-19]\n");
+  try {
+    app::SweepSpec::load(dir / "sweep.yaml");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:1: unknown key 'axis'; did you mean 'axes'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sweep, TwoByTwoWithTwoJobsAndOneFailingCase) {
+  const fs::path dir = writeSweep("run", "axes:\n  cohesion.hamaker: [1e-19, 1e-18]\n"
+                                         "  particles.restitution: [0.5, 0.8]\n"
+                                         "cases:\n  - {particles.restitution: 1.5}\n");
+  const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
+  ASSERT_EQ(spec.cases.size(), 5u);
+  const int failed = app::runSweep(spec, {2, false, RISER_BINARY});
+  EXPECT_EQ(failed, 1);
+  const auto m = manifest(dir);
+  int done = 0;
+  for (const auto& [name, entry] : m["cases"].items()) {
+    if (entry["state"] == "done") ++done;
+  }
+  EXPECT_EQ(done, 4);
+  const auto& bad = m["cases"]["restitution=1.5"];
+  EXPECT_EQ(bad["state"], "failed");
+  EXPECT_EQ(bad["exit_code"], 2);
+  EXPECT_NE(bad["error"].get<std::string>().find("particles.restitution"), std::string::npos) << bad["error"];
+  // The table has the four good rows with their parameter values.
+  std::ifstream csv(dir / "out" / "results.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("case,state,cohesion.hamaker,particles.restitution", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.find(",done,") != std::string::npos) ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_TRUE(fs::exists(dir / "out" / "results.md"));
+}
+
+TEST(Sweep, ResumeAfterKillDoesNotRedoFinishedCases) {
+  const fs::path dir = writeSweep("resume", "axes:\n  cohesion.hamaker: [1e-19, 2e-19, 5e-19]\n");
+  const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
+  // Run the sweep in a child process and kill it once the first case is done.
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(RISER_BINARY, RISER_BINARY, "sweep", (dir / "sweep.yaml").c_str(), "-j", "1", nullptr);
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(dir / "out" / "manifest.json")) {
+      const auto m = manifest(dir);
+      if (m["cases"]["hamaker=1e-19"]["state"] == "done") break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_EQ(manifest(dir)["cases"]["hamaker=1e-19"]["state"], "done");
+  const auto first_time = fs::last_write_time(dir / "out" / "hamaker=1e-19" / "run.h5");
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const int failed = app::runSweep(spec, {1, true, RISER_BINARY});
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(fs::last_write_time(dir / "out" / "hamaker=1e-19" / "run.h5"), first_time);  // not redone
+  for (const auto& c : spec.cases) EXPECT_EQ(manifest(dir)["cases"][c.name]["state"], "done") << c.name;
+}
+
+TEST(Sweep, DryRunWritesNothing) {
+  const fs::path dir = writeSweep("dry", "axes:\n  cohesion.hamaker: [1e-19, 1e-18]\n");
+  const std::string cmd = std::string(RISER_BINARY) + " sweep " + (dir / "sweep.yaml").string() + " --dry-run > " +
+                          (dir / "plan.txt").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  std::ifstream in(dir / "plan.txt");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("hamaker=1e-18"), std::string::npos) << text;
+  EXPECT_NE(text.find("--set cohesion.hamaker=1e-18"), std::string::npos) << text;
+}
+
+TEST(Sweep, SlurmScriptIsAValidJobArray) {
+  const fs::path dir = writeSweep("slurm", "axes:\n  cohesion.hamaker: [1e-19, 1e-18, 1e-17]\n");
+  const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
+  app::writeSlurmScript(spec, dir / "job.sh", RISER_BINARY);
+  std::ifstream in(dir / "job.sh");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("#SBATCH --array=0-2"), std::string::npos);
+  EXPECT_NE(text.find("--case \"$SLURM_ARRAY_TASK_ID\""), std::string::npos);
+  EXPECT_EQ(std::system(("bash -n " + (dir / "job.sh").string()).c_str()), 0);  // valid bash
+  // One array task, as Slurm would run it.
+  ASSERT_EQ(app::runSweepCase(spec, 1, RISER_BINARY, 1), 0);
+  EXPECT_EQ(manifest(dir)["cases"]["hamaker=1e-18"]["state"], "done");
+}
