@@ -16,7 +16,7 @@ struct SolverParams {
   double tolerance = 1e-6;           ///< on the normalised mass residual and velocity change
   std::string pressure_solver = "fft";  ///< fft | eigen
   double pressure_tolerance = 1e-12;    ///< relative residual of the iterative pressure solves
-  int momentum_sweeps = 2;          ///< symmetric Gauss–Seidel sweeps per momentum solve
+  int momentum_sweeps = 1;          ///< symmetric Gauss–Seidel sweeps per momentum solve
   Convection convection = Convection::VanLeer;
   static SolverParams fromYaml(const core::Node& solver);
 };

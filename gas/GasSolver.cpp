@@ -89,6 +89,16 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   m_eps.assign(nc, 1.0);
   m_eps_old.assign(nc, 1.0);
   m_mu.assign(nc, params.viscosity);
+  m_em.assign(nc, params.viscosity);
+  m_corner_em.assign(static_cast<std::size_t>(nx + 1) * (ny + 1), params.viscosity);
+  m_eps_u.assign(nu, 1.0);
+  m_eps_u_old.assign(nu, 1.0);
+  m_eps_v.assign(nv, 1.0);
+  m_eps_v_old.assign(nv, 1.0);
+  m_upad_stride = static_cast<std::size_t>(nx + 1 + 2 * GHOSTS);
+  m_vpad_stride = static_cast<std::size_t>(nx + 2 * GHOSTS);
+  m_upad.assign(m_upad_stride * (ny + 2 * GHOSTS), 0.0);
+  m_vpad.assign(m_vpad_stride * (ny + 1 + 2 * GHOSTS), 0.0);
   m_strain.assign(nc, 0.0);
   m_beta.assign(nc, 0.0);
   m_sx.assign(nc, 0.0);
@@ -114,8 +124,9 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
     for (int i = 0; i < nx; ++i) m_v[iv(i, j)] = v0;
   applyBoundaryValues();
   m_p.assign(nc, bc.top.kind == BoundaryKind::Outlet ? bc.top.pressure : 0.0);
+  updateFacePorosity();
   computeFluxes();
-  updateViscosity();
+  refreshDerived();
 }
 
 GasSolver::~GasSolver() = default;
@@ -141,6 +152,7 @@ void GasSolver::setPorosity(std::span<const double> eps_g) {
   }
   std::copy(eps_g.begin(), eps_g.end(), m_eps.begin());
   if (m_step == 0) std::copy(eps_g.begin(), eps_g.end(), m_eps_old.begin());  // the initial field
+  updateFacePorosity();
   m_coefficients_dirty = true;
 }
 
@@ -163,67 +175,93 @@ void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<co
 // ---------------------------------------------------------------------------------------
 // Face and corner values.
 
-double GasSolver::epsU(int i, int j) const {
-  if (!m_periodic_x && i == 0) return m_eps[ic(0, j)];
-  if (!m_periodic_x && i == m_grid.nx) return m_eps[ic(m_grid.nx - 1, j)];
-  return 0.5 * (m_eps[ic(wrapX(i - 1), j)] + m_eps[ic(wrapX(i), j)]);
+// Face porosity: mean of the two cells sharing the face; a boundary face takes its cell's.
+double GasSolver::facePorosityU(const std::vector<double>& eps, int i, int j) const {
+  if (!m_periodic_x && i == 0) return eps[ic(0, j)];
+  if (!m_periodic_x && i == m_grid.nx) return eps[ic(m_grid.nx - 1, j)];
+  return 0.5 * (eps[ic(wrapX(i - 1), j)] + eps[ic(wrapX(i), j)]);
 }
-double GasSolver::epsV(int i, int j) const {
-  if (!m_periodic_y && j == 0) return m_eps[ic(i, 0)];
-  if (!m_periodic_y && j == m_grid.ny) return m_eps[ic(i, m_grid.ny - 1)];
-  return 0.5 * (m_eps[ic(i, wrapY(j - 1))] + m_eps[ic(i, wrapY(j))]);
-}
-double GasSolver::epsOldU(int i, int j) const {
-  if (!m_periodic_x && i == 0) return m_eps_old[ic(0, j)];
-  if (!m_periodic_x && i == m_grid.nx) return m_eps_old[ic(m_grid.nx - 1, j)];
-  return 0.5 * (m_eps_old[ic(wrapX(i - 1), j)] + m_eps_old[ic(wrapX(i), j)]);
-}
-double GasSolver::epsOldV(int i, int j) const {
-  if (!m_periodic_y && j == 0) return m_eps_old[ic(i, 0)];
-  if (!m_periodic_y && j == m_grid.ny) return m_eps_old[ic(i, m_grid.ny - 1)];
-  return 0.5 * (m_eps_old[ic(i, wrapY(j - 1))] + m_eps_old[ic(i, wrapY(j))]);
+double GasSolver::facePorosityV(const std::vector<double>& eps, int i, int j) const {
+  if (!m_periodic_y && j == 0) return eps[ic(i, 0)];
+  if (!m_periodic_y && j == m_grid.ny) return eps[ic(i, m_grid.ny - 1)];
+  return 0.5 * (eps[ic(i, wrapY(j - 1))] + eps[ic(i, wrapY(j))]);
 }
 
-// Mean of ε μ over the (up to) four cells touching the corner; at a side, its two cells.
-double GasSolver::cornerEpsMu(int i, int j) const {
-  const int nx = m_grid.nx, ny = m_grid.ny;
-  int i0 = i - 1, i1 = i, j0 = j - 1, j1 = j;
-  if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
-  else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
-  if (m_periodic_y) { j0 = wrapY(j0); j1 = wrapY(j1); }
-  else { j0 = std::max(j0, 0); j1 = std::min(j1, ny - 1); }
-  const auto em = [&](int a, int b) { return m_eps[ic(a, b)] * m_mu[ic(a, b)]; };
-  return 0.25 * (em(i0, j0) + em(i1, j0) + em(i0, j1) + em(i1, j1));
+// Reads m_eps and m_eps_old, writes the face porosities (once per step or porosity change).
+void GasSolver::updateFacePorosity() {
+  for (int j = 0; j < m_grid.ny; ++j)
+    for (int i = 0; i <= m_grid.nx; ++i) {
+      m_eps_u[iu(i, j)] = facePorosityU(m_eps, i, j);
+      m_eps_u_old[iu(i, j)] = facePorosityU(m_eps_old, i, j);
+    }
+  for (int j = 0; j <= m_grid.ny; ++j)
+    for (int i = 0; i < m_grid.nx; ++i) {
+      m_eps_v[iv(i, j)] = facePorosityV(m_eps, i, j);
+      m_eps_v_old[iv(i, j)] = facePorosityV(m_eps_old, i, j);
+    }
 }
 
-// u at face column i and row j, any integers: periodic wrap; beyond a non-periodic x-range
-// linear extrapolation; ghost rows below/above from the tangential condition of that side.
-double GasSolver::uAt(int i, int j) const {
+// Padded copies of u and v with two ghost layers (read by the stencils through uAt/vAt):
+// periodic sides wrap; along the normal of a wall the face values are reflected oddly
+// about the wall face (linear extrapolation); across a side for the tangential component
+// the ghost mirrors the interior about the side: 2 U_b − φ for a Dirichlet side (no-slip
+// wall, inlet), φ for a zero-gradient one (free-slip wall, outlet).
+void GasSolver::fillGhostsU() {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  if (m_periodic_y) j = ((j % ny) + ny) % ny;
-  if (m_periodic_x) i = ((i % nx) + nx) % nx;
-  else if (i < 0) return 2.0 * uAt(0, j) - uAt(1, j);
-  else if (i > nx) return 2.0 * uAt(nx, j) - uAt(nx - 1, j);
-  if (j < 0 || j >= ny) {
-    const double inner = m_u[iu(i, j < 0 ? 0 : ny - 1)];
-    const Tangential t = tangential(j < 0 ? m_bc.bottom : m_bc.top);
-    return t.dirichlet ? 2.0 * t.value - inner : inner;
+  const auto at = [&](int i, int j) -> double& { return m_upad[static_cast<std::size_t>(i + GHOSTS) + m_upad_stride * static_cast<std::size_t>(j + GHOSTS)]; };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i <= nx; ++i) at(i, j) = m_u[iu(i, j)];
+    for (int k = 1; k <= GHOSTS; ++k) {
+      if (m_periodic_x) {
+        at(-k, j) = m_u[iu(nx - k, j)];
+        at(nx + k, j) = m_u[iu(k, j)];
+      } else {
+        at(-k, j) = 2.0 * m_u[iu(0, j)] - m_u[iu(k, j)];
+        at(nx + k, j) = 2.0 * m_u[iu(nx, j)] - m_u[iu(nx - k, j)];
+      }
+    }
   }
-  return m_u[iu(i, j)];
+  const Tangential bottom = tangential(m_bc.bottom), top = tangential(m_bc.top);
+  for (int i = -GHOSTS; i <= nx + GHOSTS; ++i) {
+    for (int k = 1; k <= GHOSTS; ++k) {
+      if (m_periodic_y) {
+        at(i, -k) = at(i, ny - k);
+        at(i, ny - 1 + k) = at(i, k - 1);
+      } else {
+        at(i, -k) = bottom.dirichlet ? 2.0 * bottom.value - at(i, k - 1) : at(i, k - 1);
+        at(i, ny - 1 + k) = top.dirichlet ? 2.0 * top.value - at(i, ny - k) : at(i, ny - k);
+      }
+    }
+  }
 }
 
-double GasSolver::vAt(int i, int j) const {
+void GasSolver::fillGhostsV() {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  if (m_periodic_x) i = ((i % nx) + nx) % nx;
-  if (m_periodic_y) j = ((j % ny) + ny) % ny;
-  else if (j < 0) return 2.0 * vAt(i, 0) - vAt(i, 1);
-  else if (j > ny) return 2.0 * vAt(i, ny) - vAt(i, ny - 1);
-  if (i < 0 || i >= nx) {
-    const double inner = m_v[iv(i < 0 ? 0 : nx - 1, j)];
-    const Tangential t = tangential(i < 0 ? m_bc.left : m_bc.right);
-    return t.dirichlet ? 2.0 * t.value - inner : inner;
+  const auto at = [&](int i, int j) -> double& { return m_vpad[static_cast<std::size_t>(i + GHOSTS) + m_vpad_stride * static_cast<std::size_t>(j + GHOSTS)]; };
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j <= ny; ++j) at(i, j) = m_v[iv(i, j)];
+    for (int k = 1; k <= GHOSTS; ++k) {
+      if (m_periodic_y) {
+        at(i, -k) = m_v[iv(i, ny - k)];
+        at(i, ny + k) = m_v[iv(i, k)];
+      } else {
+        at(i, -k) = 2.0 * m_v[iv(i, 0)] - m_v[iv(i, k)];
+        at(i, ny + k) = 2.0 * m_v[iv(i, ny)] - m_v[iv(i, ny - k)];
+      }
+    }
   }
-  return m_v[iv(i, j)];
+  const Tangential left = tangential(m_bc.left), right = tangential(m_bc.right);
+  for (int j = -GHOSTS; j <= ny + GHOSTS; ++j) {
+    for (int k = 1; k <= GHOSTS; ++k) {
+      if (m_periodic_x) {
+        at(-k, j) = at(nx - k, j);
+        at(nx - 1 + k, j) = at(k - 1, j);
+      } else {
+        at(-k, j) = left.dirichlet ? 2.0 * left.value - at(k - 1, j) : at(k - 1, j);
+        at(nx - 1 + k, j) = right.dirichlet ? 2.0 * right.value - at(nx - k, j) : at(nx - k, j);
+      }
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -257,6 +295,12 @@ void GasSolver::computeFluxes() {
     for (int i = 0; i < nx; ++i) m_gy[iv(i, j)] = rho * epsV(i, j) * m_v[iv(i, j)] * m_ay;
 }
 
+void GasSolver::refreshDerived() {
+  fillGhostsU();
+  fillGhostsV();
+  updateViscosity();
+}
+
 // |S| = √(2 S:S) per cell (normal strains exact at the centre, shear strain the mean of the
 // four corner values), then μ_eff = μ_lam + μ_t from the subgrid model (seed 000 Eq. 5).
 void GasSolver::updateViscosity() {
@@ -275,6 +319,20 @@ void GasSolver::updateViscosity() {
     }
   }
   m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);
+  // ε μ per cell and at the corners (mean of the up to four cells touching the corner).
+  for (std::size_t c = 0; c < m_mu.size(); ++c) m_em[c] = m_eps[c] * m_mu[c];
+  for (int j = 0; j <= ny; ++j) {
+    int j0 = j - 1, j1 = j;
+    if (m_periodic_y) { j0 = wrapY(j0); j1 = wrapY(j1); }
+    else { j0 = std::max(j0, 0); j1 = std::min(j1, ny - 1); }
+    for (int i = 0; i <= nx; ++i) {
+      int i0 = i - 1, i1 = i;
+      if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
+      else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
+      m_corner_em[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * j] =
+          0.25 * (m_em[ic(i0, j0)] + m_em[ic(i1, j0)] + m_em[ic(i0, j1)] + m_em[ic(i1, j1)]);
+    }
+  }
 }
 
 // SIMPLEC: u'_f = d_f (p'_L − p'_R) with d_f = ε_f A_f / ã_f and ã_f = ρ ε_f V/Δt + β_f V,
@@ -328,7 +386,7 @@ void GasSolver::assembleU(double dt) {
   const auto cellT = [&](int c, int j) {  // ε τ'_xx at a cell centre without the implicit ε μ ∂u/∂x
     const double dudx = (m_u[iu(c + 1, j)] - m_u[iu(c, j)]) / dx;
     const double div = dudx + (m_v[iv(c, j + 1)] - m_v[iv(c, j)]) / dy;
-    return m_eps[ic(c, j)] * m_mu[ic(c, j)] * (dudx - 2.0 / 3.0 * div);
+    return m_em[ic(c, j)] * (dudx - 2.0 / 3.0 * div);
   };
   const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (vAt(i, j) - vAt(i - 1, j)) / dx; };
   for (int j = 0; j < ny; ++j) {
@@ -338,8 +396,8 @@ void GasSolver::assembleU(double dt) {
       const double fe = 0.5 * (gx(i, j) + gx(i + 1, j)), fw = 0.5 * (gx(i - 1, j) + gx(i, j));
       const double fn = 0.5 * (m_gy[iv(cl, j + 1)] + m_gy[iv(cr, j + 1)]);
       const double fs = 0.5 * (m_gy[iv(cl, j)] + m_gy[iv(cr, j)]);
-      const double de = m_eps[ic(cr, j)] * m_mu[ic(cr, j)] * m_ax / dx;
-      const double dw = m_eps[ic(cl, j)] * m_mu[ic(cl, j)] * m_ax / dx;
+      const double de = m_em[ic(cr, j)] * m_ax / dx;
+      const double dw = m_em[ic(cl, j)] * m_ax / dx;
       const double dn = cornerEpsMu(i, j + 1) * m_ay / dy, ds = cornerEpsMu(i, j) * m_ay / dy;
       const double e = epsU(i, j), e_old = epsOldU(i, j);
       const double beta = 0.5 * (m_beta[ic(cl, j)] + m_beta[ic(cr, j)]);
@@ -391,7 +449,7 @@ void GasSolver::assembleV(double dt) {
   const auto cellT = [&](int i, int c) {  // ε τ'_yy at a cell centre without the implicit ε μ ∂v/∂y
     const double dvdy = (m_v[iv(i, c + 1)] - m_v[iv(i, c)]) / dy;
     const double div = dvdy + (m_u[iu(i + 1, c)] - m_u[iu(i, c)]) / dx;
-    return m_eps[ic(i, c)] * m_mu[ic(i, c)] * (dvdy - 2.0 / 3.0 * div);
+    return m_em[ic(i, c)] * (dvdy - 2.0 / 3.0 * div);
   };
   const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (uAt(i, j) - uAt(i, j - 1)) / dy; };
   for (int j = m_jv_lo; j < m_jv_hi; ++j) {
@@ -403,8 +461,8 @@ void GasSolver::assembleV(double dt) {
       const double fs = 0.5 * (gy(i, j - 1) + gy(i, j));
       const double fe = 0.5 * (m_gx[iu(i + 1, rb)] + m_gx[iu(i + 1, ra)]);
       const double fw = 0.5 * (m_gx[iu(i, rb)] + m_gx[iu(i, ra)]);
-      const double dn = outlet_face ? 0.0 : m_eps[ic(i, ra)] * m_mu[ic(i, ra)] * m_ay / dy;
-      const double ds = m_eps[ic(i, rb)] * m_mu[ic(i, rb)] * m_ay / dy;
+      const double dn = outlet_face ? 0.0 : m_em[ic(i, ra)] * m_ay / dy;
+      const double ds = m_em[ic(i, rb)] * m_ay / dy;
       const double de = cornerEpsMu(i + 1, j) * m_ax / dx, dw = cornerEpsMu(i, j) * m_ax / dx;
       const double e = epsV(i, j), e_old = epsOldV(i, j);
       const double beta = 0.5 * (m_beta[ic(i, rb)] + m_beta[ic(i, ra)]);
@@ -616,19 +674,22 @@ StepReport GasSolver::advance(double dt) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   StepReport report;
+  updateFacePorosity();
   applyBoundaryValues();
   std::copy(m_u.begin(), m_u.end(), m_u_old.begin());
   std::copy(m_v.begin(), m_v.end(), m_v_old.begin());
-  updatePressureSystem(dt);
+  const auto tc = Clock::now();
+  updatePressureSystem(dt);  // refactorises / re-plans only when ε, β or Δt changed
+  double pressure_seconds = std::chrono::duration<double>(Clock::now() - tc).count();
   computeFluxes();
   const double u_ref = referenceVelocity(dt);
   const double m_ref = m_params.density * u_ref * std::max(m_ax, m_ay);
-  double pressure_seconds = 0.0;
   for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
-    updateViscosity();
+    refreshDerived();
     assembleU(dt);
     const double momentum_u = momentumResidualU();
     sweepU();
+    fillGhostsU();
     assembleV(dt);
     const double momentum_v = momentumResidualV();
     sweepV();
@@ -652,7 +713,7 @@ StepReport GasSolver::advance(double dt) {
       break;
     }
   }
-  updateViscosity();
+  refreshDerived();
   checkFinite();
   std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
   m_time += dt;
@@ -722,7 +783,7 @@ void GasSolver::setState(std::span<const double> u, std::span<const double> v, s
   std::copy(p.begin(), p.end(), m_p.begin());
   applyBoundaryValues();
   computeFluxes();
-  updateViscosity();
+  refreshDerived();
 }
 
 }  // namespace riser::gas

@@ -99,17 +99,27 @@ class GasSolver {
   std::size_t ic(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx) * j; }
   int wrapX(int i) const { return m_periodic_x ? (i + m_grid.nx) % m_grid.nx : i; }
   int wrapY(int j) const { return m_periodic_y ? (j + m_grid.ny) % m_grid.ny : j; }
-  double epsU(int i, int j) const;   // porosity at x-face
-  double epsV(int i, int j) const;   // porosity at y-face
-  double epsOldU(int i, int j) const;
-  double epsOldV(int i, int j) const;
-  double cornerEpsMu(int i, int j) const;  // ε μ at the corner (i dx, j dy)
-  double uAt(int i, int j) const;    // u with ghost rows (tangential BCs) and linear extrapolation in x
-  double vAt(int i, int j) const;
+  static constexpr int GHOSTS = 2;  // ghost layers of the padded velocity copies
+  double epsU(int i, int j) const { return m_eps_u[iu(i, j)]; }  // porosity at x-face
+  double epsV(int i, int j) const { return m_eps_v[iv(i, j)]; }  // porosity at y-face
+  double epsOldU(int i, int j) const { return m_eps_u_old[iu(i, j)]; }
+  double epsOldV(int i, int j) const { return m_eps_v_old[iv(i, j)]; }
+  /// ε μ at the corner (i dx, j dy).
+  double cornerEpsMu(int i, int j) const { return m_corner_em[static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx + 1) * j]; }
+  /// u at any face index with ghosts, i in [-2, nx+2], j in [-2, ny+1] (padded copy).
+  double uAt(int i, int j) const { return m_upad[static_cast<std::size_t>(i + GHOSTS) + m_upad_stride * static_cast<std::size_t>(j + GHOSTS)]; }
+  /// v at any face index with ghosts, i in [-2, nx+1], j in [-2, ny+2].
+  double vAt(int i, int j) const { return m_vpad[static_cast<std::size_t>(i + GHOSTS) + m_vpad_stride * static_cast<std::size_t>(j + GHOSTS)]; }
+  double facePorosityU(const std::vector<double>& eps, int i, int j) const;
+  double facePorosityV(const std::vector<double>& eps, int i, int j) const;
+  void updateFacePorosity();
+  void fillGhostsU();
+  void fillGhostsV();
 
   void applyBoundaryValues();
   void computeFluxes();
   void updateViscosity();
+  void refreshDerived();  // ghost layers, then |S|, μ_eff and the ε μ arrays
   void updatePressureSystem(double dt);
   void assembleU(double dt);
   void assembleV(double dt);
@@ -141,6 +151,10 @@ class GasSolver {
 
   std::vector<double> m_u, m_v, m_p, m_eps, m_eps_old, m_u_old, m_v_old;
   std::vector<double> m_mu, m_strain, m_beta, m_sx, m_sy;
+  std::vector<double> m_em, m_corner_em;  // ε μ per cell and per cell corner ((nx+1)*(ny+1))
+  std::vector<double> m_eps_u, m_eps_v, m_eps_u_old, m_eps_v_old;  // face porosities
+  std::vector<double> m_upad, m_vpad;     // velocities with ghost layers
+  std::size_t m_upad_stride = 0, m_vpad_stride = 0;
   std::vector<double> m_gx, m_gy;    // mass fluxes through x- and y-faces, kg/s
   std::vector<double> m_du, m_dv;    // SIMPLEC velocity-correction coefficients
   std::vector<double> m_rhs, m_pc;   // pressure-correction rhs and solution

@@ -84,25 +84,28 @@ TEST(GasPorosity, UniformPorosityChannelUsesInterstitialVelocity) {
 core::Grid box() { return core::Grid::uniform(8, 6, 0.008, 0.006, 0.001); }
 
 // With β = 0 the gas gains exactly Σ s V Δt of momentum in a periodic box (the face
-// averages of s sum to the cell sum, convection and pressure are conservative).
+// averages of s sum to the cell sum, convection and pressure are conservative). "Exactly"
+// means to round-off of the sum: 1e-12 of Σ |s| V Δt (48 terms of ~1e-16 relative error each).
 TEST(GasCoupling, ExplicitSourceIsDepositedExactly) {
   const core::Grid grid = box();
   GasParams p = laminar(1.2, 1.5e-5, 1e-4);
   GasSolver gas(grid, core::Boundaries::periodicBox(), p);
   std::vector<double> beta(grid.cells(), 0.0), sx(grid.cells()), sy(grid.cells());
   Eigen::Vector2d total(0.0, 0.0);
+  double scale = 0.0;
   for (std::size_t c = 0; c < grid.cells(); ++c) {
     sx[c] = 3.0 * std::sin(0.7 * c) + 1.0;
     sy[c] = -2.0 * std::cos(1.3 * c);
     total += Eigen::Vector2d(sx[c], sy[c]) * grid.cellVolume();
+    scale += (std::abs(sx[c]) + std::abs(sy[c])) * grid.cellVolume() * p.time_step;
   }
   gas.setInterphaseCoupling(beta, sx, sy);
   Eigen::Vector2d m0 = gas.totalMomentum();
   for (int s = 0; s < 5; ++s) {
     gas.advance();
     const Eigen::Vector2d dm = gas.totalMomentum() - m0;
-    EXPECT_NEAR(dm.x(), total.x() * p.time_step, 1e-12 * std::abs(total.x() * p.time_step)) << s;
-    EXPECT_NEAR(dm.y(), total.y() * p.time_step, 1e-12 * std::abs(total.y() * p.time_step) + 1e-25) << s;
+    EXPECT_NEAR(dm.x(), total.x() * p.time_step, 1e-12 * scale) << s;
+    EXPECT_NEAR(dm.y(), total.y() * p.time_step, 1e-12 * scale) << s;
     m0 = gas.totalMomentum();
   }
 }
