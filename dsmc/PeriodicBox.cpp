@@ -35,6 +35,7 @@ double collisionsPerParticle(double phi, double d, double g0, double theta) {
 PeriodicBox::PeriodicBox(const core::Node& root, const agglomeration::CollisionRule& rule) {
   m_box = BoxParams::fromYaml(root.child("box"));
   const auto seed = static_cast<std::uint64_t>(root.child("run").integer("seed", 1, core::Range::atLeast(0), "random seed"));
+  m_seed = seed;
   // Geometry: depth d, square side from N W V_p = phi L^2 d.
   const ParticleParams probe = ParticleParams::fromYaml(root.child("particles"));
   const double area = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume() /
@@ -53,33 +54,43 @@ void PeriodicBox::place(std::uint64_t seed) {
   const auto& pp = m_phase->particles();
   const auto& grid = m_phase->grid();
   core::RandomStream rng(seed, core::Stream::Verification, 0, 0);
-  // Uniform on (-a, a) has variance a^2/3 = theta.
-  const double sd = std::sqrt(m_box.granular_temperature), a = std::sqrt(3.0) * sd;
-  auto draw = [&] { return m_box.uniform ? rng.uniform(-a, a) : sd * rng.normal(); };
   auto& parcels = m_phase->parcels();
   parcels.reserve(static_cast<std::size_t>(m_box.parcels));
-  double mu = 0.0, mv = 0.0, mw = 0.0;
   for (long k = 0; k < m_box.parcels; ++k) {
     ParcelState p;
     p.x = rng.uniform(0.0, grid.width);
     p.y = rng.uniform(0.0, grid.height);
-    p.u = draw();
-    p.v = draw();
-    p.w = draw();
     p.diameter = pp.diameter;
     p.density = pp.density;
     p.weight = pp.real_per_parcel;
-    mu += p.u;
-    mv += p.v;
-    mw += p.w;
     parcels.add(p);
   }
-  // Remove the sampled mean so the box is at rest (theta is then the full <v^2>/3).
-  const double n = static_cast<double>(m_box.parcels);
+  drawVelocities(0);
+}
+
+void PeriodicBox::drawVelocities(std::uint64_t replica) {
+  // Stream::Verification, "step" 1 + replica (0 gave the positions).
+  core::RandomStream rng(m_seed, core::Stream::Verification, 1 + replica, 0);
+  // Uniform on (-a, a) has variance a^2/3 = theta.
+  const double sd = std::sqrt(m_box.granular_temperature), a = std::sqrt(3.0) * sd;
+  auto draw = [&] { return m_box.uniform ? rng.uniform(-a, a) : sd * rng.normal(); };
+  auto& parcels = m_phase->parcels();
+  auto u = parcels.u(), v = parcels.v(), w = parcels.w();
+  double mu = 0.0, mv = 0.0, mw = 0.0;
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    parcels.u()[k] -= mu / n;
-    parcels.v()[k] -= mv / n;
-    parcels.w()[k] -= mw / n;
+    u[k] = draw();
+    v[k] = draw();
+    w[k] = draw();
+    mu += u[k];
+    mv += v[k];
+    mw += w[k];
+  }
+  // Remove the sampled mean so the box is at rest (theta is then the full <v^2>/3).
+  const double n = static_cast<double>(parcels.size());
+  for (std::size_t k = 0; k < parcels.size(); ++k) {
+    u[k] -= mu / n;
+    v[k] -= mv / n;
+    w[k] -= mw / n;
   }
 }
 

@@ -60,6 +60,9 @@ class PeriodicBox {
   double solidsFraction() const;
   /// nu of collisionsPerParticle() at the current theta, with g0 = 1 or Carnahan-Starling.
   double theoryCollisionsPerParticle() const;
+  /// Draws fresh velocities (the configured distribution, zero mean) for replica k of an
+  /// ensemble; positions are kept (they are uncorrelated with velocities).
+  void drawVelocities(std::uint64_t replica);
   /// Time step the next step() would take.
   double nextTimeStep() const;
   ParticlePhase& phase() { return *m_phase; }
@@ -73,6 +76,7 @@ class PeriodicBox {
   std::unique_ptr<ParticlePhase> m_phase;
   double m_time = 0.0;
   double m_fixed_dt = 0.0;
+  std::uint64_t m_seed = 1;
 };
 
 }  // namespace riser::dsmc

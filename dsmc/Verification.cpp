@@ -10,8 +10,9 @@
 
 #include "agglomeration/CollisionRules.hpp"
 #include "agglomeration/InelasticRebound.hpp"
+#include "agglomeration/IwadateHorio.hpp"
 #include "core/Config.hpp"
-#include "dsmc/NoCollisions.hpp"
+#include "dsmc/CollisionSchemes.hpp"
 #include "dsmc/PeriodicBox.hpp"
 #include "dsmc/drag/DragLaws.hpp"
 
@@ -130,7 +131,7 @@ Settling settle(core::Config& cfg) {
   const double big = 1.0;  // m: the parcel never reaches a side in the run
   setup.grid = core::Grid::uniform(3, 3, big, big, d);
   setup.sides = core::Boundaries::periodicBox();
-  setup.scheme = NoCollisions::make(root.child("collision"));
+  setup.scheme = makeCollisionScheme(root.child("collision"));  // a single parcel: model none
   agglomeration::InelasticRebound rule(1.0);
   setup.rule = &rule;
   setup.gravity = {0.0, -g};
@@ -179,11 +180,55 @@ VerificationResult stokesSettling(core::Config& cfg) {
   return r;
 }
 
+// 8. First DSMC step of a Maxwellian box with iwadate_horio: the fraction of accepted
+// collisions that agglomerate is P(g_n <= v_cr) = 1 - exp(-v_cr^2 / (4 theta)), since the
+// collision-weighted normal relative speed has density (g_n / 2 theta) exp(-g_n^2 / 4 theta).
+VerificationResult agglomerationFraction(core::Config& cfg) {
+  const core::Node root = cfg.root();
+  const core::Node v = root.child("verification");
+  const long replicas = v.integer("replicas", 10, core::Range::closed(1, 1000), "independent first steps (seeds)");
+  const double tol = tolerance(v, 0.01);
+  const core::Node particles = root.child("particles");
+  const auto pp = ParticleParams::fromYaml(particles);
+  agglomeration::IwadateHorioParams ih;
+  const auto cohesion = root.child("cohesion");
+  ih.hamaker = cohesion.quantity("hamaker", "J", ih.hamaker, core::Range::positive(), "Hamaker constant A");
+  ih.contact_distance = cohesion.quantity("contact_distance", "m", ih.contact_distance, core::Range::positive(), "z0");
+  ih.limiting_contact_pressure = cohesion.quantity("limiting_contact_pressure", "Pa", ih.limiting_contact_pressure,
+                                                   core::Range::positive(), "P_p");
+  ih.restitution = pp.restitution;
+  ih.density = pp.density;
+  const agglomeration::IwadateHorio rule(ih);
+  const double v_cr = rule.criticalVelocity(pp.diameter);
+  // Replicas redraw the Maxwellian and take one step each: every counted collision is a
+  // first-step collision of an uncorrelated state. (Within one step, pairs that already
+  // collided meet again with a reduced relative speed: an O(nu dt) excess of sticking, so
+  // the step is kept at 1 % of the collision time.)
+  PeriodicBox box(root, rule);
+  double theta_sum = 0.0;
+  for (long r = 0; r < replicas; ++r) {
+    if (r > 0) box.drawVelocities(static_cast<std::uint64_t>(r));
+    theta_sum += box.granularTemperature();
+    box.step();
+  }
+  const double theta = theta_sum / static_cast<double>(replicas);
+  const auto events = box.phase().collisions().counters().total_collisions;
+  const auto sticking = box.phase().collisions().counters().total_agglomerating;
+  const double measured = static_cast<double>(sticking) / static_cast<double>(events);
+  const double theory = 1.0 - std::exp(-v_cr * v_cr / (4.0 * theta));
+  VerificationResult res{"agglomeration_fraction", measured, theory, std::abs(measured - theory), tol, false, {}};
+  res.description = fmt::format("agglomerating fraction of first-step collisions, v_cr = {:.4g} m/s (seed 000 Eq. "
+                                "14), v_cr/sqrt(theta) = {:.4g}; {} events, binomial sd {:.4f} (absolute error)",
+                                v_cr, v_cr / std::sqrt(theta), events,
+                                std::sqrt(theory * (1.0 - theory) / static_cast<double>(events)));
+  return finish(res);
+}
+
 const std::map<std::string, Case>& cases() {
   static const std::map<std::string, Case> table{
       {"collision_frequency", &collisionFrequency}, {"haff", &haff},
       {"maxwellian", &maxwellian},                 {"terminal_velocity", &terminalVelocity},
-      {"stokes_settling", &stokesSettling},
+      {"stokes_settling", &stokesSettling},        {"agglomeration_fraction", &agglomerationFraction},
   };
   return table;
 }

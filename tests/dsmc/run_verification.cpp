@@ -4,6 +4,7 @@
 
 #include "core/Config.hpp"
 #include "dsmc/Verification.hpp"
+#include "test_util.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

@@ -55,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(SolidsFractions, CollisionFrequency, ::testing::Values(
 // 2. Haff's law, e = 0.6 (fast set; 0.8 and 0.95 are in the long set). 3 % over 10 tau0:
 // the Sonine correction of the homogeneous cooling state changes the cooling rate by
 // 3 a2/16 = 0.45 % at e = 0.6 (van Noije & Ernst 1998), i.e. theta by ~0.8 % at 10 tau0, and
-// the sampling error of theta with 2e4 parcels is sqrt(2/(3N)) = 0.6 %.
+// the sampling error of theta with 2e4 parcels is sqrt(2/(3N)) = 0.6 % per sample (the
+// worst of 20 correlated samples reaches ~2 sd = 1.2 %).
 TEST(Haff, CoolingFollowsHaffsLawAtE06) {
   const auto r = run("haff");
   EXPECT_TRUE(r.passed) << r.description;
@@ -87,6 +88,33 @@ TEST_P(StokesSettling, BaseCaseParticleSettlesAtStokesVelocity) {
   EXPECT_TRUE(r.passed) << r.description;
 }
 INSTANTIATE_TEST_SUITE_P(Laws, StokesSettling, ::testing::Values("di_felice", "beetstra", "wen_yu", "stokes"));
+
+// 4. Numerical parameters: halving the particle step or doubling the sub-cells leaves the
+// collision frequency unchanged within error. Each run has 1e5 events (sd 0.32 %); the
+// difference of two independent runs has sd 0.45 %, so 4 sd = 1.8 %.
+TEST(ParameterIndependence, CollisionFrequencyUnchangedByStepAndSubcells) {
+  const auto base = run("collision_frequency", {"box.solids_fraction=0.05"});
+  const auto half_step = run("collision_frequency", {"box.solids_fraction=0.05", "box.collision_time_fraction=0.01",
+                                                     "run.seed=8"});
+  const auto fine_cells = run("collision_frequency", {"box.solids_fraction=0.05", "collision.subcells=[4, 4]",
+                                                      "run.seed=9"});
+  const double sd = std::sqrt(2.0) * 1.0 / std::sqrt(1e5);
+  EXPECT_NEAR(half_step.measured / base.measured, 1.0, 4.0 * sd);
+  EXPECT_NEAR(fine_cells.measured / base.measured, 1.0, 4.0 * sd);
+}
+
+// 8. Agglomerating fraction of first-step collisions with iwadate_horio vs
+// 1 - exp(-v_cr^2/(4 theta)) at v_cr/sqrt(theta) = 1 and 0.5, within 0.01 absolute: 1e5
+// events give a binomial sd of 0.0013 (0.001 at the smaller fraction), so 0.01 is > 7 sd;
+// the O(nu dt) in-step excess at dt = 0.01/nu is below 0.002 (docs/dsmc.md).
+TEST(AgglomerationFraction, MatchesTheCollisionWeightedMaxwellian) {
+  const auto r = run("agglomeration_fraction");
+  EXPECT_TRUE(r.passed) << r.description;
+  // theta = 4 v_cr^2 gives v_cr / sqrt(theta) = 0.5.
+  const auto r2 = run("agglomeration_fraction", {"box.granular_temperature=1.0857e-2"});
+  EXPECT_TRUE(r2.passed) << r2.description;
+  EXPECT_NEAR(r2.theory, 1.0 - std::exp(-0.0625), 1e-3);
+}
 
 TEST(VerificationApi, UnknownNameIsAnError) {
   Config cfg = input("haff");
