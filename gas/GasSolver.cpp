@@ -16,7 +16,8 @@ using core::BoundaryKind;
 
 /// Deferred-correction increment φ_face − φ_upwind for upwind-side difference a = φ_U − φ_UU
 /// and downwind difference b = φ_D − φ_U (written without r = a/b so that b = 0 is harmless).
-inline double limitedIncrement(Convection scheme, double a, double b) {
+template <Convection scheme>
+inline double limitedIncrement(double a, double b) {
   switch (scheme) {
     case Convection::Upwind: return 0.0;
     case Convection::Central: return 0.5 * b;
@@ -30,9 +31,11 @@ inline double limitedIncrement(Convection scheme, double a, double b) {
 
 /// Deferred part F (φ_face − φ_U) of the flux F (signed along +axis) through the face between
 /// m1 and p1 on a line of values m2, m1 | p1, p2.
-inline double deferredFlux(Convection scheme, double f, double m2, double m1, double p1, double p2) {
-  if (f >= 0.0) return f * limitedIncrement(scheme, m1 - m2, p1 - m1);
-  return f * limitedIncrement(scheme, p1 - p2, m1 - p1);
+template <Convection scheme>
+inline double deferredFlux(double f, double m2, double m1, double p1, double p2) {
+  if constexpr (scheme == Convection::Upwind) return 0.0;
+  if (f >= 0.0) return f * limitedIncrement<scheme>(m1 - m2, p1 - m1);
+  return f * limitedIncrement<scheme>(p1 - p2, m1 - p1);
 }
 
 /// Tangential-velocity condition of a side: Dirichlet (value) or zero gradient.
@@ -90,7 +93,11 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   m_eps_old.assign(nc, 1.0);
   m_mu.assign(nc, params.viscosity);
   m_em.assign(nc, params.viscosity);
-  m_corner_em.assign(static_cast<std::size_t>(nx + 1) * (ny + 1), params.viscosity);
+  const std::size_t ncorner = static_cast<std::size_t>(nx + 1) * (ny + 1);
+  m_corner_em.assign(ncorner, params.viscosity);
+  for (auto* a : {&m_dudy, &m_dvdx, &m_qx, &m_qy}) a->assign(ncorner, 0.0);
+  m_tx.assign(nc, 0.0);
+  m_ty.assign(nc, 0.0);
   m_eps_u.assign(nu, 1.0);
   m_eps_u_old.assign(nu, 1.0);
   m_eps_v.assign(nv, 1.0);
@@ -306,19 +313,26 @@ void GasSolver::refreshDerived() {
 void GasSolver::updateViscosity() {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double dx = m_grid.dx, dy = m_grid.dy;
-  const auto shear = [&](int i, int j) {  // ∂u/∂y + ∂v/∂x at corner (i dx, j dy)
-    return (uAt(i, j) - uAt(i, j - 1)) / dy + (vAt(i, j) - vAt(i - 1, j)) / dx;
-  };
+  const std::size_t sc = static_cast<std::size_t>(nx) + 1;  // corner stride
+  // Shear derivatives at the corners (i dx, j dy), where the MAC grid has them exactly.
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      m_dudy[i + sc * j] = (uAt(i, j) - uAt(i, j - 1)) / dy;
+      m_dvdx[i + sc * j] = (vAt(i, j) - vAt(i - 1, j)) / dx;
+    }
+  }
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
+      const std::size_t k = i + sc * j;
       const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
       const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
-      const double sxy = 0.125 * (shear(i, j) + shear(i + 1, j) + shear(i, j + 1) + shear(i + 1, j + 1));
+      const double sxy = 0.125 * (m_dudy[k] + m_dvdx[k] + m_dudy[k + 1] + m_dvdx[k + 1] + m_dudy[k + sc] +
+                                  m_dvdx[k + sc] + m_dudy[k + sc + 1] + m_dvdx[k + sc + 1]);
       m_strain[ic(i, j)] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
       m_mu[ic(i, j)] = m_params.viscosity;
     }
   }
-  m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);
+  m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);  // seed 000 Eq. (5)
   // ε μ per cell and at the corners (mean of the up to four cells touching the corner).
   for (std::size_t c = 0; c < m_mu.size(); ++c) m_em[c] = m_eps[c] * m_mu[c];
   for (int j = 0; j <= ny; ++j) {
@@ -329,8 +343,22 @@ void GasSolver::updateViscosity() {
       int i0 = i - 1, i1 = i;
       if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
       else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
-      m_corner_em[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * j] =
-          0.25 * (m_em[ic(i0, j0)] + m_em[ic(i1, j0)] + m_em[ic(i0, j1)] + m_em[ic(i1, j1)]);
+      const std::size_t k = i + sc * j;
+      m_corner_em[k] = 0.25 * (m_em[ic(i0, j0)] + m_em[ic(i1, j0)] + m_em[ic(i0, j1)] + m_em[ic(i1, j1)]);
+      // the parts of ε τ_xy (seed 000 Eq. 4) not treated implicitly by each component
+      m_qx[k] = m_corner_em[k] * m_dvdx[k];
+      m_qy[k] = m_corner_em[k] * m_dudy[k];
+    }
+  }
+  // the parts of ε τ_xx and ε τ_yy not treated implicitly: ε μ (∂u/∂x − ⅔ ∇·u), ε μ (∂v/∂y − ⅔ ∇·u)
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t c = ic(i, j);
+      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
+      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
+      const double div = sxx + syy;
+      m_tx[c] = m_em[c] * (sxx - 2.0 / 3.0 * div);
+      m_ty[c] = m_em[c] * (syy - 2.0 / 3.0 * div);
     }
   }
 }
@@ -378,17 +406,30 @@ void GasSolver::updatePressureSystem(double dt) {
 // the interphase force s − β u (β implicit).
 
 void GasSolver::assembleU(double dt) {
+  switch (m_params.solver.convection) {
+    case Convection::Upwind: return assembleUWith<Convection::Upwind>(dt);
+    case Convection::Central: return assembleUWith<Convection::Central>(dt);
+    case Convection::VanLeer: return assembleUWith<Convection::VanLeer>(dt);
+    case Convection::Minmod: return assembleUWith<Convection::Minmod>(dt);
+  }
+}
+
+void GasSolver::assembleV(double dt) {
+  switch (m_params.solver.convection) {
+    case Convection::Upwind: return assembleVWith<Convection::Upwind>(dt);
+    case Convection::Central: return assembleVWith<Convection::Central>(dt);
+    case Convection::VanLeer: return assembleVWith<Convection::VanLeer>(dt);
+    case Convection::Minmod: return assembleVWith<Convection::Minmod>(dt);
+  }
+}
+
+template <Convection scheme>
+void GasSolver::assembleUWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
-  const Convection scheme = m_params.solver.convection;
   const Tangential top = tangential(m_bc.top), bottom = tangential(m_bc.bottom);
   const auto gx = [&](int i, int j) { return m_gx[iu(m_periodic_x ? (i + nx) % nx : i, j)]; };
-  const auto cellT = [&](int c, int j) {  // ε τ'_xx at a cell centre without the implicit ε μ ∂u/∂x
-    const double dudx = (m_u[iu(c + 1, j)] - m_u[iu(c, j)]) / dx;
-    const double div = dudx + (m_v[iv(c, j + 1)] - m_v[iv(c, j)]) / dy;
-    return m_em[ic(c, j)] * (dudx - 2.0 / 3.0 * div);
-  };
-  const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (vAt(i, j) - vAt(i - 1, j)) / dx; };
+  const std::size_t sc = static_cast<std::size_t>(nx) + 1;
   for (int j = 0; j < ny; ++j) {
     for (int i = m_iu_lo; i < m_iu_hi; ++i) {
       const std::size_t P = iu(i, j);
@@ -407,13 +448,13 @@ void GasSolver::assembleU(double dt) {
       // east / west faces lie on cell centres: always interior for an unknown u
       const double ae = std::max(-fe, 0.0) + de, aw = std::max(fw, 0.0) + dw;
       ap += std::max(fe, 0.0) + de + std::max(-fw, 0.0) + dw;
-      b -= deferredFlux(scheme, fe, uAt(i - 1, j), uAt(i, j), uAt(i + 1, j), uAt(i + 2, j));
-      b += deferredFlux(scheme, fw, uAt(i - 2, j), uAt(i - 1, j), uAt(i, j), uAt(i + 1, j));
+      b -= deferredFlux<scheme>(fe, uAt(i - 1, j), uAt(i, j), uAt(i + 1, j), uAt(i + 2, j));
+      b += deferredFlux<scheme>(fw, uAt(i - 2, j), uAt(i - 1, j), uAt(i, j), uAt(i + 1, j));
       double an = 0.0, as = 0.0;
       if (m_periodic_y || j < ny - 1) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        b -= deferredFlux(scheme, fn, uAt(i, j - 1), uAt(i, j), uAt(i, j + 1), uAt(i, j + 2));
+        b -= deferredFlux<scheme>(fn, uAt(i, j - 1), uAt(i, j), uAt(i, j + 1), uAt(i, j + 2));
       } else {  // top side: tangential condition on the face half a cell away
         if (top.dirichlet) { ap += 2.0 * dn; b += 2.0 * dn * top.value; }
         if (fn > 0.0) ap += fn;
@@ -422,14 +463,14 @@ void GasSolver::assembleU(double dt) {
       if (m_periodic_y || j > 0) {
         as = std::max(fs, 0.0) + ds;
         ap += std::max(-fs, 0.0) + ds;
-        b += deferredFlux(scheme, fs, uAt(i, j - 2), uAt(i, j - 1), uAt(i, j), uAt(i, j + 1));
+        b += deferredFlux<scheme>(fs, uAt(i, j - 2), uAt(i, j - 1), uAt(i, j), uAt(i, j + 1));
       } else {  // bottom side
         if (bottom.dirichlet) { ap += 2.0 * ds; b += 2.0 * ds * bottom.value; }
         if (fs < 0.0) ap -= fs;
         else b += fs * bottom.value;
       }
       // explicit remainder of ∇·(ε τ): ∂x(εμ(∂u/∂x − ⅔∇·u)) + ∂y(εμ ∂v/∂x)
-      b += m_ax * (cellT(cr, j) - cellT(cl, j)) + m_ay * (cornerQ(i, j + 1) - cornerQ(i, j));
+      b += m_ax * (m_tx[ic(cr, j)] - m_tx[ic(cl, j)]) + m_ay * (m_qx[i + sc * (j + 1)] - m_qx[i + sc * j]);
       m_cu.ap[P] = ap;
       m_cu.ae[P] = ae;
       m_cu.aw[P] = aw;
@@ -440,18 +481,13 @@ void GasSolver::assembleU(double dt) {
   }
 }
 
-void GasSolver::assembleV(double dt) {
+template <Convection scheme>
+void GasSolver::assembleVWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
-  const Convection scheme = m_params.solver.convection;
   const Tangential left = tangential(m_bc.left), right = tangential(m_bc.right);
   const auto gy = [&](int i, int j) { return m_gy[iv(i, m_periodic_y ? (j + ny) % ny : j)]; };
-  const auto cellT = [&](int i, int c) {  // ε τ'_yy at a cell centre without the implicit ε μ ∂v/∂y
-    const double dvdy = (m_v[iv(i, c + 1)] - m_v[iv(i, c)]) / dy;
-    const double div = dvdy + (m_u[iu(i + 1, c)] - m_u[iu(i, c)]) / dx;
-    return m_em[ic(i, c)] * (dvdy - 2.0 / 3.0 * div);
-  };
-  const auto cornerQ = [&](int i, int j) { return cornerEpsMu(i, j) * (uAt(i, j) - uAt(i, j - 1)) / dy; };
+  const std::size_t sc = static_cast<std::size_t>(nx) + 1;
   for (int j = m_jv_lo; j < m_jv_hi; ++j) {
     const bool outlet_face = j == ny;
     const int rb = wrapY(j - 1), ra = outlet_face ? ny - 1 : wrapY(j);  // cell rows below / above
@@ -473,13 +509,13 @@ void GasSolver::assembleV(double dt) {
                  e * m_ay * dp + e * (m_params.body_force_y - rho * m_params.gravity) * vol;
       const double as = std::max(fs, 0.0) + ds;
       ap += std::max(-fs, 0.0) + ds;
-      b += deferredFlux(scheme, fs, vAt(i, j - 2), vAt(i, j - 1), vAt(i, j), vAt(i, j + 1));
+      b += deferredFlux<scheme>(fs, vAt(i, j - 2), vAt(i, j - 1), vAt(i, j), vAt(i, j + 1));
       double an = 0.0;
       if (!outlet_face) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        b -= deferredFlux(scheme, fn, vAt(i, j - 1), vAt(i, j), vAt(i, j + 1), vAt(i, j + 2));
-        b += m_ay * (cellT(i, ra) - cellT(i, rb)) + m_ax * (cornerQ(i + 1, j) - cornerQ(i, j));
+        b -= deferredFlux<scheme>(fn, vAt(i, j - 1), vAt(i, j), vAt(i, j + 1), vAt(i, j + 2));
+        b += m_ay * (m_ty[ic(i, ra)] - m_ty[ic(i, rb)]) + m_ax * (m_qy[i + 1 + sc * j] - m_qy[i + sc * j]);
       } else if (fn > 0.0) {
         ap += fn;  // zero-gradient outflow
       } else {
@@ -489,7 +525,7 @@ void GasSolver::assembleV(double dt) {
       if (m_periodic_x || i < nx - 1) {
         ae = std::max(-fe, 0.0) + de;
         ap += std::max(fe, 0.0) + de;
-        b -= deferredFlux(scheme, fe, vAt(i - 1, j), vAt(i, j), vAt(i + 1, j), vAt(i + 2, j));
+        b -= deferredFlux<scheme>(fe, vAt(i - 1, j), vAt(i, j), vAt(i + 1, j), vAt(i + 2, j));
       } else {
         if (right.dirichlet) { ap += 2.0 * de; b += 2.0 * de * right.value; }
         if (fe > 0.0) ap += fe;
@@ -498,7 +534,7 @@ void GasSolver::assembleV(double dt) {
       if (m_periodic_x || i > 0) {
         aw = std::max(fw, 0.0) + dw;
         ap += std::max(-fw, 0.0) + dw;
-        b += deferredFlux(scheme, fw, vAt(i - 2, j), vAt(i - 1, j), vAt(i, j), vAt(i + 1, j));
+        b += deferredFlux<scheme>(fw, vAt(i - 2, j), vAt(i - 1, j), vAt(i, j), vAt(i + 1, j));
       } else {
         if (left.dirichlet) { ap += 2.0 * dw; b += 2.0 * dw * left.value; }
         if (fw < 0.0) ap -= fw;
@@ -657,6 +693,19 @@ double GasSolver::referenceVelocity(double dt) const {
   return std::max({u_ref, force * dt / rho, 1e-30});
 }
 
+void GasSolver::throwDiverged(const std::string& what) const {
+  double worst = -1.0;
+  int wi = 0, wj = 0;
+  for (int j = 0; j < m_grid.ny; ++j)
+    for (int i = 0; i < m_grid.nx; ++i) {
+      const double m = std::abs(m_rhs[ic(i, j)]);
+      if (!(m <= worst)) { worst = m; wi = i; wj = j; }
+    }
+  std::ostringstream msg;
+  msg << "gas solver diverged at step " << m_step + 1 << " (" << what << "); worst cell (" << wi << ", " << wj << ")";
+  throw std::runtime_error(msg.str());
+}
+
 void GasSolver::checkFinite() const {
   for (int j = 0; j < m_grid.ny; ++j) {
     for (int i = 0; i < m_grid.nx; ++i) {
@@ -684,35 +733,34 @@ StepReport GasSolver::advance(double dt) {
   computeFluxes();
   const double u_ref = referenceVelocity(dt);
   const double m_ref = m_params.density * u_ref * std::max(m_ax, m_ay);
+  // Outer iterations. Iteration k ≥ 2 starts by testing the fixed point: if the corrected
+  // field already satisfies the freshly assembled momentum equations (the continuity
+  // equation it satisfies after every correction, to the pressure solver's tolerance), stop.
   for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
     refreshDerived();
     assembleU(dt);
-    const double momentum_u = momentumResidualU();
-    sweepU();
-    fillGhostsU();
     assembleV(dt);
-    const double momentum_v = momentumResidualV();
+    report.momentum_residual = std::max(momentumResidualU(), momentumResidualV()) / u_ref;
+    if (!std::isfinite(report.momentum_residual)) throwDiverged("non-finite momentum residual");
+    if (k > 1 && report.momentum_residual <= m_params.solver.tolerance) {
+      report.converged = true;
+      break;
+    }
+    report.iterations = k;
+    sweepU();
     sweepV();
     applyBoundaryValues();
     computeFluxes();
-    report.residual = massImbalance(dt) / m_ref;
-    report.momentum_residual = std::max(momentum_u, momentum_v) / u_ref;
-    report.iterations = k;
-    if (report.residual > 1e12 || !std::isfinite(report.momentum_residual)) {
-      std::ostringstream msg;
-      msg << "gas solver diverged at step " << m_step + 1 << ": mass residual " << report.residual;
-      throw std::runtime_error(msg.str());
-    }
+    const double predictor_imbalance = massImbalance(dt) / m_ref;
+    if (predictor_imbalance > 1e12) throwDiverged("mass residual above 1e12");
     const auto tp = Clock::now();
     const PressureSolveStats stats = m_pressure_solver->solve(m_rhs, m_pc, m_params.solver.pressure_tolerance);
     pressure_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
     report.pressure_iterations += stats.iterations;
     correct();
-    if (report.residual <= m_params.solver.tolerance && report.momentum_residual <= m_params.solver.tolerance) {
-      report.converged = true;
-      break;
-    }
   }
+  report.residual = massImbalance(dt) / m_ref;  // after the last correction
+  report.converged = report.converged && report.residual <= m_params.solver.tolerance;
   refreshDerived();
   checkFinite();
   std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());

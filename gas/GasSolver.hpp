@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,9 +26,9 @@ namespace riser::gas {
 
 /// What one time step did.
 struct StepReport {
-  int iterations = 0;              ///< SIMPLEC outer iterations
-  double residual = 0.0;           ///< max cell mass imbalance before the last correction / (ρ u_ref A)
-  double momentum_residual = 0.0;  ///< max |aP u − Σ a_nb u_nb − b| / aP / u_ref at the start of the last iteration
+  int iterations = 0;              ///< SIMPLEC outer iterations (momentum predictor + pressure correction)
+  double residual = 0.0;           ///< max cell mass imbalance at the end of the step / (ρ u_ref A)
+  double momentum_residual = 0.0;  ///< max |aP u − Σ a_nb u_nb − b| / aP / u_ref of the final field
   bool converged = false;          ///< both residuals ≤ tolerance within max_iterations
   int pressure_iterations = 0;     ///< pressure-solver iterations summed over the step (1 per direct solve)
   double pressure_time_share = 0.0;  ///< fraction of the step's wall time spent in the pressure solver
@@ -123,6 +124,9 @@ class GasSolver {
   void updatePressureSystem(double dt);
   void assembleU(double dt);
   void assembleV(double dt);
+  template <Convection S> void assembleUWith(double dt);
+  template <Convection S> void assembleVWith(double dt);
+  [[noreturn]] void throwDiverged(const std::string& what) const;
   struct Stencil {  // a face and its four neighbours (itself where the coefficient is zero)
     std::size_t P, E, W, N, S;
   };
@@ -152,6 +156,9 @@ class GasSolver {
   std::vector<double> m_u, m_v, m_p, m_eps, m_eps_old, m_u_old, m_v_old;
   std::vector<double> m_mu, m_strain, m_beta, m_sx, m_sy;
   std::vector<double> m_em, m_corner_em;  // ε μ per cell and per cell corner ((nx+1)*(ny+1))
+  std::vector<double> m_dudy, m_dvdx;     // shear derivatives at the corners
+  std::vector<double> m_tx, m_ty;         // explicit parts of ε τ_xx, ε τ_yy per cell
+  std::vector<double> m_qx, m_qy;         // explicit parts of ε τ_xy per corner (for u, for v)
   std::vector<double> m_eps_u, m_eps_v, m_eps_u_old, m_eps_v_old;  // face porosities
   std::vector<double> m_upad, m_vpad;     // velocities with ghost layers
   std::size_t m_upad_stride = 0, m_vpad_stride = 0;

@@ -85,10 +85,14 @@ core::Grid box() { return core::Grid::uniform(8, 6, 0.008, 0.006, 0.001); }
 
 // With β = 0 the gas gains exactly Σ s V Δt of momentum in a periodic box (the face
 // averages of s sum to the cell sum, convection and pressure are conservative). "Exactly"
-// means to round-off of the sum: 1e-12 of Σ |s| V Δt (48 terms of ~1e-16 relative error each).
+// means to round-off of the sum: 1e-12 of Σ |s| V Δt (48 terms of ~1e-16 relative error each),
+// once the SIMPLEC iterations are converged to round-off too (otherwise the momentum
+// residual, ≤ tolerance × u_ref per face, is what is not conserved).
 TEST(GasCoupling, ExplicitSourceIsDepositedExactly) {
   const core::Grid grid = box();
   GasParams p = laminar(1.2, 1.5e-5, 1e-4);
+  p.solver.tolerance = 1e-13;
+  p.solver.max_iterations = 100;
   GasSolver gas(grid, core::Boundaries::periodicBox(), p);
   std::vector<double> beta(grid.cells(), 0.0), sx(grid.cells()), sy(grid.cells());
   Eigen::Vector2d total(0.0, 0.0);
