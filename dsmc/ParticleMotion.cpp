@@ -9,12 +9,13 @@
 namespace riser::dsmc {
 
 void DragExchange::resize(std::size_t cells) {
-  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v}) f->assign(cells, 0.0);
+  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
+    f->assign(cells, 0.0);
   time = 0.0;
 }
 
 void DragExchange::reset() {
-  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v})
+  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
     std::fill(f->begin(), f->end(), 0.0);
   time = 0.0;
 }
@@ -22,6 +23,12 @@ void DragExchange::reset() {
 Eigen::Vector2d DragExchange::total() const {
   Eigen::Vector2d t{0.0, 0.0};
   for (std::size_t c = 0; c < impulse_x.size(); ++c) t += Eigen::Vector2d{impulse_x[c], impulse_y[c]};
+  return t;
+}
+
+Eigen::Vector2d DragExchange::totalPressure() const {
+  Eigen::Vector2d t{0.0, 0.0};
+  for (std::size_t c = 0; c < pressure_x.size(); ++c) t += Eigen::Vector2d{pressure_x[c], pressure_y[c]};
   return t;
 }
 
@@ -68,7 +75,7 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
   for (std::size_t c = 0; c < n_cells; ++c) {
     const std::size_t begin = parcels.cellStart(c), end = begin + parcels.cellCount(c);
     DragInput in = makeDragInput(sampler.density(), sampler.viscosity(), 0.0, sampler.porosity(c), 0.0);
-    double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0;
+    double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0, px = 0.0, py = 0.0;
     for (std::size_t k = begin; k < end; ++k) {
       const Eigen::Vector2d ug = sampler.velocityAt(x[k], y[k]);
       const Eigen::Vector2d grad_p = sampler.pressureGradientAt(x[k], y[k]);
@@ -98,6 +105,8 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
       const double wm = weight[k] * m;
       jx += wm * ((u[k] - u0) - ax * dt);
       jy += wm * ((v[k] - v0) - ay * dt);
+      px -= weight[k] * vol * grad_p.x() * dt;
+      py -= weight[k] * vol * grad_p.y() * dt;
       const double wd = weight[k] * drag * dt;
       dsum += wd;
       du += wd * u0;
@@ -108,6 +117,8 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
     exchange.coefficient[c] += dsum;
     exchange.coefficient_u[c] += du;
     exchange.coefficient_v[c] += dv;
+    exchange.pressure_x[c] += px;
+    exchange.pressure_y[c] += py;
   }
   exchange.time += dt;
 }

@@ -29,11 +29,14 @@ struct DragExchange {
   std::vector<double> impulse_x, impulse_y;  ///< sum of W J_drag received by the parcels, N s
   std::vector<double> coefficient;           ///< sum of W D dt, kg (for beta = sum / (V dt_gas))
   std::vector<double> coefficient_u, coefficient_v;  ///< sum of W D v dt, kg m/s (for s)
+  std::vector<double> pressure_x, pressure_y;  ///< sum of W (-V_p grad p) dt on the parcels, N s (diagnostic)
   double time = 0.0;                         ///< accumulated particle time, s
   void resize(std::size_t cells);
   void reset();
-  /// Total x and y impulse over the domain, N s.
+  /// Total x and y drag impulse over the domain, N s.
   Eigen::Vector2d total() const;
+  /// Total impulse of the pressure-gradient force on the parcels, N s.
+  Eigen::Vector2d totalPressure() const;
 };
 
 /// phi1(z) = (1 - e^-z)/z and phi2(z) = (z - 1 + e^-z)/z^2, accurate for all z >= 0.
