@@ -423,60 +423,70 @@ void GasSolver::assembleV(double dt) {
   }
 }
 
+// The assembly loops read only local copies of pointers and flags (so the compiler need
+// not reload them after every store) and write the six coefficient arrays of one component.
 template <Convection scheme>
 void GasSolver::assembleUWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
+  const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
+  const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt, body = m_params.body_force_x * vol;
+  const bool px = m_periodic_x, py = m_periodic_y;
   const Tangential top = tangential(m_bc.top), bottom = tangential(m_bc.bottom);
-  const auto gx = [&](int i, int j) { return m_gx[iu(m_periodic_x ? (i + nx) % nx : i, j)]; };
-  const std::size_t sc = static_cast<std::size_t>(nx) + 1;
+  const std::size_t su = static_cast<std::size_t>(nx) + 1, sc = su, sp = m_upad_stride;
+  const double *gx = m_gx.data(), *gy = m_gy.data(), *em = m_em.data(), *cem = m_corner_em.data();
+  const double *eu = m_eps_u.data(), *eu_old = m_eps_u_old.data(), *u_old = m_u_old.data(), *pr = m_p.data();
+  const double *beta = m_beta.data(), *sx = m_sx.data(), *tx = m_tx.data(), *qx = m_qx.data();
+  const double* up = m_upad.data() + GHOSTS + sp * GHOSTS;  // up[i + sp*j] = u(i, j), ghosts included
+  double *cap = m_cu.ap.data(), *cae = m_cu.ae.data(), *caw = m_cu.aw.data(), *can = m_cu.an.data();
+  double *cas = m_cu.as.data(), *cb = m_cu.b.data();
+  const auto col = [nx, px](int i) { return px ? (i < 0 ? i + nx : (i >= nx ? i - nx : i)) : i; };
   for (int j = 0; j < ny; ++j) {
+    const std::size_t rc = static_cast<std::size_t>(nx) * j;
+    const bool north_inside = py || j < ny - 1, south_inside = py || j > 0;
     for (int i = m_iu_lo; i < m_iu_hi; ++i) {
-      const std::size_t P = iu(i, j);
-      const int cl = wrapX(i - 1), cr = wrapX(i);
-      const double fe = 0.5 * (gx(i, j) + gx(i + 1, j)), fw = 0.5 * (gx(i - 1, j) + gx(i, j));
-      const double fn = 0.5 * (m_gy[iv(cl, j + 1)] + m_gy[iv(cr, j + 1)]);
-      const double fs = 0.5 * (m_gy[iv(cl, j)] + m_gy[iv(cr, j)]);
-      const double de = m_em[ic(cr, j)] * m_ax / dx;
-      const double dw = m_em[ic(cl, j)] * m_ax / dx;
-      const double dn = cornerEpsMu(i, j + 1) * m_ay / dy, ds = cornerEpsMu(i, j) * m_ay / dy;
-      const double e = epsU(i, j), e_old = epsOldU(i, j);
-      const double beta = 0.5 * (m_beta[ic(cl, j)] + m_beta[ic(cr, j)]);
-      double ap = rho * e * vol / dt + beta * vol;
-      double b = rho * e_old * vol * m_u_old[P] / dt + 0.5 * (m_sx[ic(cl, j)] + m_sx[ic(cr, j)]) * vol -
-                 e * m_ax * (m_p[ic(cr, j)] - m_p[ic(cl, j)]) + e * m_params.body_force_x * vol;
-      // east / west faces lie on cell centres: always interior for an unknown u
-      const double ae = std::max(-fe, 0.0) + de, aw = std::max(fw, 0.0) + dw;
-      ap += std::max(fe, 0.0) + de + std::max(-fw, 0.0) + dw;
-      b -= deferredFlux<scheme>(fe, uAt(i - 1, j), uAt(i, j), uAt(i + 1, j), uAt(i + 2, j));
-      b += deferredFlux<scheme>(fw, uAt(i - 2, j), uAt(i - 1, j), uAt(i, j), uAt(i + 1, j));
+      const std::size_t P = i + su * j;
+      const std::size_t cl = rc + col(i - 1), cr = rc + col(i);
+      const std::size_t clv = col(i - 1), crv = col(i);
+      const double* u = up + i + sp * j;  // u[0] = u(i, j); u[±1] east/west, u[±sp] north/south
+      const double fe = 0.5 * (gx[P] + gx[px && i == nx - 1 ? su * j : P + 1]);
+      const double fw = 0.5 * (gx[px && i == 0 ? nx - 1 + su * j : P - 1] + gx[P]);
+      const double fn = 0.5 * (gy[clv + nx * (j + 1)] + gy[crv + nx * (j + 1)]);
+      const double fs = 0.5 * (gy[clv + nx * j] + gy[crv + nx * j]);
+      const double de = em[cr] * kx, dw = em[cl] * kx;
+      const double dn = cem[i + sc * (j + 1)] * ky, ds = cem[i + sc * j] * ky;
+      const double e = eu[P];
+      const double beta_f = 0.5 * (beta[cl] + beta[cr]);
+      double ap = kt * e + beta_f * vol + std::max(fe, 0.0) + de + std::max(-fw, 0.0) + dw;
+      double bb = kt * eu_old[P] * u_old[P] + 0.5 * (sx[cl] + sx[cr]) * vol - e * ax * (pr[cr] - pr[cl]) + e * body;
+      bb -= deferredFlux<scheme>(fe, u[-1], u[0], u[1], u[2]);
+      bb += deferredFlux<scheme>(fw, u[-2], u[-1], u[0], u[1]);
       double an = 0.0, as = 0.0;
-      if (m_periodic_y || j < ny - 1) {
+      if (north_inside) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        b -= deferredFlux<scheme>(fn, uAt(i, j - 1), uAt(i, j), uAt(i, j + 1), uAt(i, j + 2));
+        bb -= deferredFlux<scheme>(fn, u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp], u[2 * sp]);
       } else {  // top side: tangential condition on the face half a cell away
-        if (top.dirichlet) { ap += 2.0 * dn; b += 2.0 * dn * top.value; }
+        if (top.dirichlet) { ap += 2.0 * dn; bb += 2.0 * dn * top.value; }
         if (fn > 0.0) ap += fn;
-        else b -= fn * top.value;
+        else bb -= fn * top.value;
       }
-      if (m_periodic_y || j > 0) {
+      if (south_inside) {
         as = std::max(fs, 0.0) + ds;
         ap += std::max(-fs, 0.0) + ds;
-        b += deferredFlux<scheme>(fs, uAt(i, j - 2), uAt(i, j - 1), uAt(i, j), uAt(i, j + 1));
+        bb += deferredFlux<scheme>(fs, u[-2 * static_cast<std::ptrdiff_t>(sp)], u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp]);
       } else {  // bottom side
-        if (bottom.dirichlet) { ap += 2.0 * ds; b += 2.0 * ds * bottom.value; }
+        if (bottom.dirichlet) { ap += 2.0 * ds; bb += 2.0 * ds * bottom.value; }
         if (fs < 0.0) ap -= fs;
-        else b += fs * bottom.value;
+        else bb += fs * bottom.value;
       }
       // explicit remainder of ∇·(ε τ): ∂x(εμ(∂u/∂x − ⅔∇·u)) + ∂y(εμ ∂v/∂x)
-      b += m_ax * (m_tx[ic(cr, j)] - m_tx[ic(cl, j)]) + m_ay * (m_qx[i + sc * (j + 1)] - m_qx[i + sc * j]);
-      m_cu.ap[P] = ap;
-      m_cu.ae[P] = ae;
-      m_cu.aw[P] = aw;
-      m_cu.an[P] = an;
-      m_cu.as[P] = as;
-      m_cu.b[P] = b;
+      bb += ax * (tx[cr] - tx[cl]) + ay * (qx[i + sc * (j + 1)] - qx[i + sc * j]);
+      cap[P] = ap;
+      cae[P] = std::max(-fe, 0.0) + de;
+      caw[P] = std::max(fw, 0.0) + dw;
+      can[P] = an;
+      cas[P] = as;
+      cb[P] = bb;
     }
   }
 }
@@ -484,68 +494,78 @@ void GasSolver::assembleUWith(double dt) {
 template <Convection scheme>
 void GasSolver::assembleVWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  const double dx = m_grid.dx, dy = m_grid.dy, rho = m_params.density, vol = m_vol;
+  const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
+  const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt;
+  const double body = (m_params.body_force_y - rho * m_params.gravity) * vol, p_out = m_bc.top.pressure;
+  const bool px = m_periodic_x, py = m_periodic_y;
   const Tangential left = tangential(m_bc.left), right = tangential(m_bc.right);
-  const auto gy = [&](int i, int j) { return m_gy[iv(i, m_periodic_y ? (j + ny) % ny : j)]; };
-  const std::size_t sc = static_cast<std::size_t>(nx) + 1;
+  const std::size_t su = static_cast<std::size_t>(nx) + 1, sv = static_cast<std::size_t>(nx), sc = su;
+  const std::ptrdiff_t sp = static_cast<std::ptrdiff_t>(m_vpad_stride);
+  const double *gx = m_gx.data(), *gy = m_gy.data(), *em = m_em.data(), *cem = m_corner_em.data();
+  const double *ev = m_eps_v.data(), *ev_old = m_eps_v_old.data(), *v_old = m_v_old.data(), *pr = m_p.data();
+  const double *beta = m_beta.data(), *sy = m_sy.data(), *ty = m_ty.data(), *qy = m_qy.data();
+  const double* vp = m_vpad.data() + GHOSTS + sp * GHOSTS;
+  double *cap = m_cv.ap.data(), *cae = m_cv.ae.data(), *caw = m_cv.aw.data(), *can = m_cv.an.data();
+  double *cas = m_cv.as.data(), *cb = m_cv.b.data();
   for (int j = m_jv_lo; j < m_jv_hi; ++j) {
     const bool outlet_face = j == ny;
-    const int rb = wrapY(j - 1), ra = outlet_face ? ny - 1 : wrapY(j);  // cell rows below / above
+    const int rb = py ? (j == 0 ? ny - 1 : j - 1) : j - 1, ra = outlet_face ? ny - 1 : (py && j == ny ? 0 : j);
+    const int jn = py && j == ny - 1 ? 0 : j + 1, js = py && j == 0 ? ny - 1 : j - 1;  // neighbouring v rows
     for (int i = 0; i < nx; ++i) {
-      const std::size_t P = iv(i, j);
-      const double fn = outlet_face ? m_gy[P] : 0.5 * (gy(i, j) + gy(i, j + 1));
-      const double fs = 0.5 * (gy(i, j - 1) + gy(i, j));
-      const double fe = 0.5 * (m_gx[iu(i + 1, rb)] + m_gx[iu(i + 1, ra)]);
-      const double fw = 0.5 * (m_gx[iu(i, rb)] + m_gx[iu(i, ra)]);
-      const double dn = outlet_face ? 0.0 : m_em[ic(i, ra)] * m_ay / dy;
-      const double ds = m_em[ic(i, rb)] * m_ay / dy;
-      const double de = cornerEpsMu(i + 1, j) * m_ax / dx, dw = cornerEpsMu(i, j) * m_ax / dx;
-      const double e = epsV(i, j), e_old = epsOldV(i, j);
-      const double beta = 0.5 * (m_beta[ic(i, rb)] + m_beta[ic(i, ra)]);
+      const std::size_t P = i + sv * j;
+      const std::size_t cb_ = i + sv * rb, ca = i + sv * ra;
+      const double* v = vp + i + sp * j;
+      const double fn = outlet_face ? gy[P] : 0.5 * (gy[P] + gy[i + sv * jn]);
+      const double fs = 0.5 * (gy[i + sv * js] + gy[P]);
+      const double fe = 0.5 * (gx[i + 1 + su * rb] + gx[i + 1 + su * ra]);
+      const double fw = 0.5 * (gx[i + su * rb] + gx[i + su * ra]);
+      const double dn = outlet_face ? 0.0 : em[ca] * ky, ds = em[cb_] * ky;
+      const double de = cem[i + 1 + sc * j] * kx, dw = cem[i + sc * j] * kx;
+      const double e = ev[P];
+      const double beta_f = 0.5 * (beta[cb_] + beta[ca]);
       // outlet: ghost pressure 2 p_out − p_P puts p_out on the face (half a cell away)
-      const double dp = outlet_face ? 2.0 * (m_bc.top.pressure - m_p[ic(i, rb)]) : m_p[ic(i, ra)] - m_p[ic(i, rb)];
-      double ap = rho * e * vol / dt + beta * vol;
-      double b = rho * e_old * vol * m_v_old[P] / dt + 0.5 * (m_sy[ic(i, rb)] + m_sy[ic(i, ra)]) * vol -
-                 e * m_ay * dp + e * (m_params.body_force_y - rho * m_params.gravity) * vol;
+      const double dp = outlet_face ? 2.0 * (p_out - pr[cb_]) : pr[ca] - pr[cb_];
+      double ap = kt * e + beta_f * vol + std::max(-fs, 0.0) + ds;
+      double bb = kt * ev_old[P] * v_old[P] + 0.5 * (sy[cb_] + sy[ca]) * vol - e * ay * dp + e * body;
       const double as = std::max(fs, 0.0) + ds;
-      ap += std::max(-fs, 0.0) + ds;
-      b += deferredFlux<scheme>(fs, vAt(i, j - 2), vAt(i, j - 1), vAt(i, j), vAt(i, j + 1));
+      bb += deferredFlux<scheme>(fs, v[-2 * sp], v[-sp], v[0], v[sp]);
       double an = 0.0;
       if (!outlet_face) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        b -= deferredFlux<scheme>(fn, vAt(i, j - 1), vAt(i, j), vAt(i, j + 1), vAt(i, j + 2));
-        b += m_ay * (m_ty[ic(i, ra)] - m_ty[ic(i, rb)]) + m_ax * (m_qy[i + 1 + sc * j] - m_qy[i + sc * j]);
+        bb -= deferredFlux<scheme>(fn, v[-sp], v[0], v[sp], v[2 * sp]);
+        // explicit remainder of ∇·(ε τ): ∂y(εμ(∂v/∂y − ⅔∇·u)) + ∂x(εμ ∂u/∂y)
+        bb += ay * (ty[ca] - ty[cb_]) + ax * (qy[i + 1 + sc * j] - qy[i + sc * j]);
       } else if (fn > 0.0) {
         ap += fn;  // zero-gradient outflow
       } else {
-        b -= fn * m_v[P];  // backflow carries the current face value (explicit)
+        bb -= fn * v[0];  // backflow carries the current face value (explicit)
       }
       double ae = 0.0, aw = 0.0;
-      if (m_periodic_x || i < nx - 1) {
+      if (px || i < nx - 1) {
         ae = std::max(-fe, 0.0) + de;
         ap += std::max(fe, 0.0) + de;
-        b -= deferredFlux<scheme>(fe, vAt(i - 1, j), vAt(i, j), vAt(i + 1, j), vAt(i + 2, j));
+        bb -= deferredFlux<scheme>(fe, v[-1], v[0], v[1], v[2]);
       } else {
-        if (right.dirichlet) { ap += 2.0 * de; b += 2.0 * de * right.value; }
+        if (right.dirichlet) { ap += 2.0 * de; bb += 2.0 * de * right.value; }
         if (fe > 0.0) ap += fe;
-        else b -= fe * right.value;
+        else bb -= fe * right.value;
       }
-      if (m_periodic_x || i > 0) {
+      if (px || i > 0) {
         aw = std::max(fw, 0.0) + dw;
         ap += std::max(-fw, 0.0) + dw;
-        b += deferredFlux<scheme>(fw, vAt(i - 2, j), vAt(i - 1, j), vAt(i, j), vAt(i + 1, j));
+        bb += deferredFlux<scheme>(fw, v[-2], v[-1], v[0], v[1]);
       } else {
-        if (left.dirichlet) { ap += 2.0 * dw; b += 2.0 * dw * left.value; }
+        if (left.dirichlet) { ap += 2.0 * dw; bb += 2.0 * dw * left.value; }
         if (fw < 0.0) ap -= fw;
-        else b += fw * left.value;
+        else bb += fw * left.value;
       }
-      m_cv.ap[P] = ap;
-      m_cv.ae[P] = ae;
-      m_cv.aw[P] = aw;
-      m_cv.an[P] = an;
-      m_cv.as[P] = as;
-      m_cv.b[P] = b;
+      cap[P] = ap;
+      cae[P] = ae;
+      caw[P] = aw;
+      can[P] = an;
+      cas[P] = as;
+      cb[P] = bb;
     }
   }
 }
@@ -740,11 +760,13 @@ StepReport GasSolver::advance(double dt) {
     refreshDerived();
     assembleU(dt);
     assembleV(dt);
-    report.momentum_residual = std::max(momentumResidualU(), momentumResidualV()) / u_ref;
-    if (!std::isfinite(report.momentum_residual)) throwDiverged("non-finite momentum residual");
-    if (k > 1 && report.momentum_residual <= m_params.solver.tolerance) {
-      report.converged = true;
-      break;
+    if (k > 1) {  // the first field is the previous step's: no point testing it
+      report.momentum_residual = std::max(momentumResidualU(), momentumResidualV()) / u_ref;
+      if (!std::isfinite(report.momentum_residual)) throwDiverged("non-finite momentum residual");
+      if (report.momentum_residual <= m_params.solver.tolerance) {
+        report.converged = true;
+        break;
+      }
     }
     report.iterations = k;
     sweepU();
@@ -761,7 +783,7 @@ StepReport GasSolver::advance(double dt) {
   }
   report.residual = massImbalance(dt) / m_ref;  // after the last correction
   report.converged = report.converged && report.residual <= m_params.solver.tolerance;
-  refreshDerived();
+  if (!report.converged) refreshDerived();  // converged: |S| and μ_eff are already those of the final field
   checkFinite();
   std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
   m_time += dt;
