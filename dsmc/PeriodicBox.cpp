@@ -76,21 +76,29 @@ void PeriodicBox::drawVelocities(std::uint64_t replica) {
   auto draw = [&] { return m_box.uniform ? rng.uniform(-a, a) : sd * rng.normal(); };
   auto& parcels = m_phase->parcels();
   auto u = parcels.u(), v = parcels.v(), w = parcels.w();
-  double mu = 0.0, mv = 0.0, mw = 0.0;
   for (std::size_t k = 0; k < parcels.size(); ++k) {
     u[k] = draw();
     v[k] = draw();
     w[k] = draw();
-    mu += u[k];
-    mv += v[k];
-    mw += w[k];
   }
-  // Remove the sampled mean so the box is at rest (theta is then the full <v^2>/3).
-  const double n = static_cast<double>(parcels.size());
+  // Remove the sampled mean of every collision cell: the box is at rest and has no
+  // cell-scale drift (energy theta/n per cell that collisions cannot dissipate and that
+  // would leak into the thermal motion as parcels mix; docs/dsmc.md, Haff's law).
+  const Binning binning = m_phase->collisions().binning();
+  std::vector<double> n(binning.bins(), 0.0), su(n), sv(n), sw(n);
+  const auto x = parcels.x(), y = parcels.y();
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    u[k] -= mu / n;
-    v[k] -= mv / n;
-    w[k] -= mw / n;
+    const auto b = binning.binOf(x[k], y[k]);
+    n[b] += 1.0;
+    su[b] += u[k];
+    sv[b] += v[k];
+    sw[b] += w[k];
+  }
+  for (std::size_t k = 0; k < parcels.size(); ++k) {
+    const auto b = binning.binOf(x[k], y[k]);
+    u[k] -= su[b] / n[b];
+    v[k] -= sv[b] / n[b];
+    w[k] -= sw[b] / n[b];
   }
 }
 

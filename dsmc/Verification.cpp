@@ -43,7 +43,7 @@ VerificationResult collisionFrequency(core::Config& cfg) {
   const auto events = static_cast<double>(box.phase().collisions().counters().total_collisions);
   const double n = static_cast<double>(box.phase().parcels().size());
   const double nu = 2.0 * events / (n * box.time());
-  VerificationResult r{"collision_frequency", nu, nu_theory, std::abs(nu / nu_theory - 1.0), tol, false, {}};
+  VerificationResult r{"collision_frequency", nu, nu_theory, std::abs(nu / nu_theory - 1.0), tol, false, {}, {}};
   r.description = fmt::format(
       "collisions per particle per second, eps_s = {:.4g}, g0 = {}, scheme {}: {:.0f} events, Poisson "
       "1-sigma {:.2f}%", box.solidsFraction(), box.phase().collisions().params().enskog ? "Carnahan-Starling" : "1",
@@ -63,18 +63,20 @@ VerificationResult haff(core::Config& cfg) {
   const double theta0 = box.collisionCellTemperature();
   const double tau0 = 6.0 / ((1.0 - e * e) * box.theoryCollisionsPerParticle());
   double worst = 0.0, at_measured = 1.0, at_theory = 1.0;
+  std::vector<std::array<double, 3>> series{{0.0, 1.0, 1.0}};
   for (long k = 1; k <= samples; ++k) {
     const double t = horizon * tau0 * static_cast<double>(k) / static_cast<double>(samples);
     box.runUntil(t);
     const double ratio = box.collisionCellTemperature() / theta0;
     const double theory = 1.0 / ((1.0 + t / tau0) * (1.0 + t / tau0));
+    series.push_back({t / tau0, ratio, theory});
     if (std::abs(ratio / theory - 1.0) >= worst) {
       worst = std::abs(ratio / theory - 1.0);
       at_measured = ratio;
       at_theory = theory;
     }
   }
-  VerificationResult r{"haff", at_measured, at_theory, worst, tol, false, {}};
+  VerificationResult r{"haff", at_measured, at_theory, worst, tol, false, {}, series};
   r.description = fmt::format("collision-cell theta/theta0 vs 1/(1+t/tau0)^2 for e = {}, worst of {} times up to {} tau0 "
                               "(tau0 = {:.4g} s); {} parcels, {} particle steps",
                               e, samples, horizon, tau0, box.phase().parcels().size(), box.phase().stepIndex());
@@ -104,7 +106,7 @@ VerificationResult maxwellian(core::Config& cfg) {
     const double kurt = m4 * static_cast<double>(comp.size()) / (m2 * m2);
     if (std::abs(kurt - 3.0) > std::abs(worst - 3.0)) worst = kurt;
   }
-  VerificationResult r{"maxwellian", worst, 3.0, std::abs(worst - 3.0), tol, false, {}};
+  VerificationResult r{"maxwellian", worst, 3.0, std::abs(worst - 3.0), tol, false, {}, {}};
   r.description = fmt::format("worst velocity-component kurtosis after {} collisions per particle from a {} start; "
                               "{} parcels, standard error sqrt(24/N) = {:.4f}",
                               per_particle, box.params().uniform ? "uniform" : "Maxwellian", p.size(),
@@ -162,7 +164,7 @@ Settling settle(core::Config& cfg) {
 VerificationResult terminalVelocity(core::Config& cfg) {
   const double tol = tolerance(cfg.root().child("verification"), 0.005);
   const Settling s = settle(cfg);
-  VerificationResult r{"terminal_velocity", s.measured, s.root, std::abs(s.measured / s.root - 1.0), tol, false, {}};
+  VerificationResult r{"terminal_velocity", s.measured, s.root, std::abs(s.measured / s.root - 1.0), tol, false, {}, {}};
   r.description = fmt::format("settling speed of one parcel, drag law {}, Re = {:.3g}, vs the bisection root of "
                               "D(v) v = m g", s.law, s.reynolds);
   return finish(r);
@@ -172,7 +174,7 @@ VerificationResult terminalVelocity(core::Config& cfg) {
 VerificationResult stokesSettling(core::Config& cfg) {
   const double tol = tolerance(cfg.root().child("verification"), 0.05);
   const Settling s = settle(cfg);
-  VerificationResult r{"stokes_settling", s.measured, s.stokes, std::abs(s.measured / s.stokes - 1.0), tol, false, {}};
+  VerificationResult r{"stokes_settling", s.measured, s.stokes, std::abs(s.measured / s.stokes - 1.0), tol, false, {}, {}};
   r.description = fmt::format("settling speed, drag law {}, vs Stokes m g/(3 pi mu d) at Re = {:.3g}", s.law,
                               s.reynolds);
   r = finish(r);
@@ -216,7 +218,7 @@ VerificationResult agglomerationFraction(core::Config& cfg) {
   const auto sticking = box.phase().collisions().counters().total_agglomerating;
   const double measured = static_cast<double>(sticking) / static_cast<double>(events);
   const double theory = 1.0 - std::exp(-v_cr * v_cr / (4.0 * theta));
-  VerificationResult res{"agglomeration_fraction", measured, theory, std::abs(measured - theory), tol, false, {}};
+  VerificationResult res{"agglomeration_fraction", measured, theory, std::abs(measured - theory), tol, false, {}, {}};
   res.description = fmt::format("agglomerating fraction of first-step collisions, v_cr = {:.4g} m/s (seed 000 Eq. "
                                 "14), v_cr/sqrt(theta) = {:.4g}; {} events, binomial sd {:.4f} (absolute error)",
                                 v_cr, v_cr / std::sqrt(theta), events,

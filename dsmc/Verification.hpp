@@ -4,6 +4,7 @@
 /// configuration (inputs/verification/<name>.yaml, overridable with --set) and returns the
 /// measured value, the theory, the error and the tolerance derived in docs/dsmc.md.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct VerificationResult {
   double tolerance = 0.0;
   bool passed = false;
   std::string description;  ///< what was compared, with the statistics behind the tolerance
+  /// Optional curve behind the result, rows {x, measured, theory} (Haff: t/tau0, theta/theta0).
+  std::vector<std::array<double, 3>> series;
 };
 
 /// Names of the cases: collision_frequency, haff, maxwellian, terminal_velocity,

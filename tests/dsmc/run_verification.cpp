@@ -16,5 +16,6 @@ int main(int argc, char** argv) {
   const auto r = riser::dsmc::verification::runVerification(argv[1], cfg);
   std::printf("%s: measured %.6g theory %.6g error %.4g tol %.4g %s\n  %s\n", r.name.c_str(), r.measured, r.theory,
               r.error, r.tolerance, r.passed ? "PASS" : "FAIL", r.description.c_str());
+  for (const auto& row : r.series) std::printf("series %.8g %.8g %.8g\n", row[0], row[1], row[2]);
   return r.passed ? 0 : 1;
 }
