@@ -7,6 +7,7 @@ add_library(riser_app
   RunSettings.cpp
   Simulation.cpp
   Sweep.cpp
+  Verify.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_include_directories(riser_app PUBLIC ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR})
@@ -16,3 +17,4 @@ target_link_libraries(riser_app
 
 add_executable(riser main.cpp)
 target_link_libraries(riser PRIVATE riser_app riser_warnings)
+target_compile_definitions(riser_app PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -90,6 +90,7 @@ int commandRun(const RunOptions& options) {
     std::fprintf(stderr, "error: --restart: checkpoint/restart is not available yet (tracked in the coupled-riser issue)\n");
     return EXIT_BAD_INPUT;
   }
+  if (isVerificationCase(options.config)) return runVerificationCase(options);
   Case c = Case::load(options.config, options.overrides);
   const int threads = options.threads.value_or(c.run.threads);
   if (threads > 0) omp_set_num_threads(threads);

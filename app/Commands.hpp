@@ -49,6 +49,7 @@ struct SweepOptions {
 struct VerifyOptions {
   std::vector<std::string> names;
   std::vector<std::string> overrides;
+  std::string inputs;  ///< directory of the case files (default: the source tree's inputs/verification)
   bool json = false;
   bool list = false;
 };
@@ -62,6 +63,13 @@ int commandConfig(const ConfigOptions& options);
 int commandPost(const PostCliOptions& options);
 int commandSweep(const SweepOptions& options);
 int commandHamaker(const HamakerOptions& options);
+int commandVerify(const VerifyOptions& options);
+
+/// True for a file of inputs/verification/ (it has a `verification:` section).
+bool isVerificationCase(const std::string& config);
+/// `riser run` on a verification file: runs the case named by the file and writes
+/// verification.json into the run directory.
+int runVerificationCase(const RunOptions& options);
 
 /// Path of the running executable (to start sweep cases with the same binary).
 std::string selfExecutable();

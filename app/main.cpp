@@ -49,6 +49,14 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--case", sweep.case_index, "run only case K (what each Slurm array task does)");
   sweep_cmd->add_option("--threads", sweep.threads, "with --case: OpenMP threads of the case");
 
+  VerifyOptions verify;
+  auto* verify_cmd = cli.add_subcommand("verify", "Run verification cases against theory (inputs/verification/)");
+  verify_cmd->add_option("names", verify.names, "cases to run (default: all)");
+  verify_cmd->add_option("--set", verify.overrides, "override a key: path.to.key=value (repeatable)");
+  verify_cmd->add_option("--inputs", verify.inputs, "directory of the case files");
+  verify_cmd->add_flag("--json", verify.json, "print the results as JSON");
+  verify_cmd->add_flag("--list", verify.list, "list the cases");
+
   HamakerOptions hamaker;
   auto* hamaker_cmd = cli.add_subcommand("hamaker", "Hamaker constant from Lifshitz theory (seed 000 Eq. 22)");
   hamaker_cmd->add_option("--dielectric", hamaker.params.dielectric, "static dielectric constant of the particles")->required();
@@ -71,6 +79,7 @@ int main(int argc, char** argv) {
     if (*post_cmd) return commandPost(post);
     if (*sweep_cmd) return commandSweep(sweep);
     if (*hamaker_cmd) return commandHamaker(hamaker);
+    if (*verify_cmd) return commandVerify(verify);
   } catch (const riser::core::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return EXIT_BAD_INPUT;

@@ -97,3 +97,21 @@ TEST(Cli, BlowUpExitsOneAndKeepsTheFile) {
   riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
   EXPECT_EQ(riser::core::h5::stringAttribute(f.id(), ".", "status"), "failed");
 }
+
+TEST(Cli, VerifyListsCasesAndRunsOne) {
+  const auto list = runRiser("verify --list");
+  EXPECT_EQ(list.status, 0);
+  for (const char* name : {"collision_frequency", "haff", "maxwellian", "terminal_velocity", "agglomeration_fraction"}) {
+    EXPECT_NE(list.output.find(name), std::string::npos) << name;
+  }
+  const auto one = runRiser("verify terminal_velocity --json");
+  EXPECT_EQ(one.status, 0) << one.output;
+  EXPECT_NE(one.output.find("\"passed\": true"), std::string::npos) << one.output;
+  EXPECT_EQ(runRiser("verify no_such_case").status, 2);
+  // A verification file is also runnable with `riser run`.
+  const fs::path dir = fs::temp_directory_path() / "riser_cli_verify_run";
+  const auto run = runRiser("run " + std::string(RISER_SOURCE_DIR) + "/inputs/verification/terminal_velocity.yaml --out " +
+                            dir.string());
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir / "verification.json"));
+}
