@@ -4,3 +4,9 @@ riser_add_test(gas_unit_tests SOURCES test_pressure_solvers.cpp test_subgrid.cpp
 riser_add_test(gas_verification_tests SOURCES test_channel.cpp test_porosity.cpp test_taylor_green.cpp
                LIBS riser_gas LABELS gas TIMEOUT 300)
 riser_add_test(gas_cavity_tests SOURCES test_cavity.cpp LIBS riser_gas LABELS gas long TIMEOUT 480)
+
+# Not a test: runs the cavity at Re = 100/400/1000 and writes the centreline CSVs used by
+# scripts/gas_plots.py and the deviations quoted in docs/gas.md.
+add_executable(gas_cavity_tool cavity_tool.cpp)
+target_link_libraries(gas_cavity_tool PRIVATE riser_gas riser_warnings)
+target_compile_definitions(gas_cavity_tool PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")

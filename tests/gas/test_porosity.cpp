@@ -43,13 +43,16 @@ void checkContinuity(const std::string& solver) {
   GasSolver gas(grid, channel(U), p);
   gas.setPorosity(porosityField(grid));
   const double flux = U * grid.dx * grid.depth;
+  double overall = 0.0;
   for (int s = 0; s < 40; ++s) {
     gas.advance();
     double worst = 0.0;
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) worst = std::max(worst, std::abs(gas.volumeOutflow(i, j)));
     ASSERT_LE(worst / flux, 1e-10) << solver << " step " << s;
+    overall = std::max(overall, worst / flux);
   }
+  std::printf("%s: max over cells and 40 steps of |sum eps u.n A| / (U dx depth) = %.2e\n", solver.c_str(), overall);
   // superficial inlet velocity: ε v = U at every inlet face
   for (int i = 0; i < grid.nx; ++i) EXPECT_NEAR(gas.view().porosity[i] * gas.v()[i], U, 1e-15);
 }
