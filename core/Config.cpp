@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -105,7 +106,12 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string formatNumber(double v) { return fmt::format("{}", v); }
+// Shortest text that reads back to the same double, in %g style ("3e+15", "0.46").
+std::string formatNumber(double v) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general);
+  return std::string(buffer, result.ptr);
+}
 
 std::string nodeKind(const YAML::Node& n) {
   if (n.IsMap()) return "a section (map)";
@@ -216,7 +222,8 @@ void Config::checkAllKeysUsed() const {
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       const std::string full = join(path, key);
-      const bool known = s.records.count(full) > 0 || s.sections.count(full) > 0;
+      // A key set to nothing (`key:` or `--set key=`) is absent: its default applies.
+      const bool known = s.records.count(full) > 0 || s.sections.count(full) > 0 || it->second.IsNull();
       if (known) {
         if (it->second.IsMap() && s.sections.count(full)) self(self, it->second, full);
         continue;

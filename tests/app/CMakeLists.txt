@@ -19,3 +19,11 @@ foreach(input ${input_files})
   endif()
   set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300)
 endforeach()
+
+# docs/input-reference.md is generated from the code; it must not drift.
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SYSTEM_PYTHON3)
+  add_test(NAME input_reference_up_to_date
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/input_reference.py $<TARGET_FILE:riser> --check)
+  set_tests_properties(input_reference_up_to_date PROPERTIES LABELS "app")
+endif()
