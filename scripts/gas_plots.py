@@ -67,7 +67,7 @@ def cavity_figure(csv_dir, res, out_name):
         ax.set_xlabel("u/U (blue) or x/L (red)")
         ax.set_ylabel("y/L (blue) or v/U (red)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="center right")
     fig.tight_layout()
     fig.savefig(os.path.join(FIG, out_name), dpi=130)
     plt.close(fig)

@@ -11,10 +11,11 @@ namespace {
 using namespace test;
 
 // Tolerance 0.02 U_lid (the requirement). Ghia's multigrid solution on 129² nodes is itself
-// second-order accurate with a few 1e-3 U discretisation error at Re = 100; our second-order
-// MAC solution on 129² cells carries an error of the same order, so agreement to ~5e-3 is
-// expected and 0.02 leaves room only for a real defect (a first-order scheme on this grid
-// misses by ~0.03).
+// second-order accurate with a few 1e-3 U discretisation error at Re = 100, and ours on 129²
+// cells carries an error of the same order, so ~5e-3 is expected (measured 0.005 and 0.009).
+// At Re = 100 the cell Reynolds number is 0.78: even first-order upwind stays inside 0.02
+// (0.0053 / 0.0071), so this test checks the viscous, pressure, lid and wall treatment and
+// the SIMPLEC steady state, not the convection order (the Taylor–Green test does that).
 TEST(GasCavity, Re100CentrelinesMatchGhia) {
   const CavityResult r = runCavity(100, 129, Convection::VanLeer, 0.02, 5000);
   ASSERT_LT(r.steps, 5000);
