@@ -152,7 +152,9 @@ double PeriodicBox::solidsFraction() const {
 double PeriodicBox::theoryCollisionsPerParticle() const {
   const double phi = solidsFraction();
   const double g0 = m_phase->collisions().params().enskog ? carnahanStarling(phi) : 1.0;
-  return collisionsPerParticle(phi, m_phase->particles().diameter, g0, granularTemperature());
+  // theta of the velocities relative to each collision cell's mean: what sets the relative
+  // velocities of the pairs that can collide.
+  return collisionsPerParticle(phi, m_phase->particles().diameter, g0, collisionCellTemperature());
 }
 
 double PeriodicBox::nextTimeStep() const {

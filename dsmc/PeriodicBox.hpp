@@ -58,7 +58,7 @@ class PeriodicBox {
   double collisionCellTemperature() const;
   /// Exact solids fraction N W V_p / V_box.
   double solidsFraction() const;
-  /// nu of collisionsPerParticle() at the current theta, with g0 = 1 or Carnahan-Starling.
+  /// nu of collisionsPerParticle() at the collision-cell theta, with g0 = 1 or Carnahan-Starling.
   double theoryCollisionsPerParticle() const;
   /// Draws fresh velocities (the configured distribution, zero mean) for replica k of an
   /// ensemble; positions are kept (they are uncorrelated with velocities).

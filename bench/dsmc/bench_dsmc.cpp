@@ -80,6 +80,24 @@ void coolingBox(benchmark::State& state) {
 }
 BENCHMARK(coolingBox)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The collision kernel alone on the cooling box (sorted once; velocities keep cooling).
+void coolingBoxCollideOnly(benchmark::State& state) {
+  auto cfg = core::Config::fromString(
+      "particles: {restitution: 0.9, drag: {model: none}}\n"
+      "collision: {scheme: ntc, subcells: [2, 2]}\n"
+      "box: {parcels: 100000, solids_fraction: 0.05, cells: [10, 10], collision_time_fraction: 0.05}\n");
+  agglomeration::InelasticRebound rule(0.9);
+  dsmc::PeriodicBox box(cfg.root(), rule);
+  auto& phase = box.phase();
+  phase.parcels().sortByBin(phase.collisions().binning());
+  const double dt = box.nextTimeStep();
+  std::uint64_t step = 0;
+  for (auto _ : state) phase.collisions().collide(phase.parcels(), dt, 1, step++);
+  state.counters["collisions_per_s"] = benchmark::Counter(
+      static_cast<double>(phase.collisions().counters().total_collisions), benchmark::Counter::kIsRate);
+}
+BENCHMARK(coolingBoxCollideOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

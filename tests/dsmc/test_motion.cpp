@@ -143,3 +143,39 @@ INSTANTIATE_TEST_SUITE_P(Edges, SamplerMatchesView,
                                            std::pair{true, true}));
 
 }  // namespace
+
+#include "agglomeration/VanDerWaals.hpp"
+#include "dsmc/CohesiveForce.hpp"
+
+namespace {
+
+// F_v of seed 000 Eq. (11): two parcels of one sub-cell at surface gap s attract with
+// A d / (24 s^2) along the line of centres, held at the cut-off below s_cut, zero beyond
+// x_max; parcels in different sub-cells do not interact.
+TEST(CohesiveForce, PairForceIsEquation11WithCutOff) {
+  agglomeration::VanDerWaalsParams vp;  // A = 1e-19 J, s_cut = 0.4 nm, x_max = 400 nm
+  const agglomeration::VanDerWaals law(vp);
+  const dsmc::CohesiveForce cohesive(law);
+  const auto grid = core::Grid::uniform(3, 3, 3e-4, 3e-4, 1e-6);
+  const dsmc::Binning bins{&grid, 2, 2};
+  const double d = 1e-6;
+  for (const double gap : {1e-10, 1e-8, 2e-7, 1e-6}) {
+    dsmc::Parcels p;
+    p.add({1.2e-4, 1.2e-4, 0, 0, 0, d, 1600.0, 100.0});
+    p.add({1.2e-4 + (d + gap) * 0.6, 1.2e-4 + (d + gap) * 0.8, 0, 0, 0, d, 1600.0, 100.0});
+    p.add({2.9e-4, 2.9e-4, 0, 0, 0, d, 1600.0, 100.0});  // another cell: no force
+    p.sortByBin(bins);
+    std::vector<double> f;
+    cohesive.compute(p, bins, f);
+    const double s = std::max(gap, 4e-10);
+    const double expected = gap > 4e-7 ? 0.0 : 1e-19 * d / (24.0 * s * s);
+    // Parcel of id 0 is pulled towards id 1, along (0.6, 0.8).
+    const std::size_t k0 = p.id()[0] == 0 ? 0 : 1;
+    EXPECT_NEAR(f[2 * k0], 0.6 * expected, 1e-12 * expected + 1e-30) << gap;
+    EXPECT_NEAR(f[2 * k0 + 1], 0.8 * expected, 1e-12 * expected + 1e-30) << gap;
+    EXPECT_NEAR(f[2 * (1 - k0)] + f[2 * k0], 0.0, 1e-12 * expected + 1e-30) << "equal and opposite";
+    EXPECT_EQ(f[4], 0.0);
+  }
+}
+
+}  // namespace
