@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "core/Random.hpp"
 
 namespace riser::dsmc {
@@ -36,6 +38,13 @@ ParticleBoundaries::ParticleBoundaries(const core::Grid& grid, const core::Bound
   if (sides.left.kind == BoundaryKind::Inlet || sides.left.kind == BoundaryKind::Outlet ||
       sides.right.kind == BoundaryKind::Inlet || sides.right.kind == BoundaryKind::Outlet)
     throw std::invalid_argument("ParticleBoundaries: lateral sides must be walls or periodic");
+  if (particles.inlet.enabled) {
+    const double area = inletArea(), m = particles.mass();
+    // Both forms of the inlet flux, whichever was given (seed 000 Table 1 quotes a number flux).
+    spdlog::info("particle inlet: G_s = {:.4g} kg/m^2/s = {:.4g} real particles/s = {:.4g} parcels/s at {:.3g} m/s",
+                 particles.inlet.massFlux(area, m), particles.inlet.realRate(area, m), parcelRate(),
+                 particles.inlet.velocity);
+  }
 }
 
 double ParticleBoundaries::parcelRate() const {
