@@ -8,9 +8,16 @@ riser_add_test(dsmc_verification_tests
   SOURCES test_verification.cpp
   LIBS riser_dsmc
   LABELS dsmc TIMEOUT 300)
-riser_add_test(dsmc_long_tests
-  SOURCES test_long.cpp
-  LIBS riser_dsmc
-  LABELS dsmc long TIMEOUT 600)
+# riser_add_test forwards LABELS unescaped into gtest_discover_tests(PROPERTIES ...), where the
+# list "dsmc;long" splits into "LABELS dsmc" and a stray "long"; so the long set is declared
+# here, one CTest test per case, with both labels set directly.
+add_executable(dsmc_long_tests test_long.cpp)
+target_link_libraries(dsmc_long_tests PRIVATE riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
+target_compile_definitions(dsmc_long_tests PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+                                                   RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(case E08 E095 ProbabilitySchemeE06 MoreParcelsE06)
+  add_test(NAME HaffLong.${case} COMMAND dsmc_long_tests --gtest_filter=HaffLong.${case})
+  set_tests_properties(HaffLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 600)
+endforeach()
 add_executable(dsmc_verify run_verification.cpp)
 target_link_libraries(dsmc_verify PRIVATE riser_dsmc riser_warnings)
