@@ -157,7 +157,14 @@ void RunOutput::appendParcels(double time, const std::vector<ParcelColumn>& colu
 
 void RunOutput::flush() {
   m_file->flush();
-  writeXdmf(PARTIAL);
+  // The sidecar lists every frame, so rewriting it is O(frames): at most every 30 s of
+  // wall time while running (ParaView users re-open it), and always at finish().
+  const auto now = std::chrono::steady_clock::now();
+  if (m_frame_times.size() != m_xdmf_frames && now - m_xdmf_written > std::chrono::seconds(30)) {
+    writeXdmf(PARTIAL);
+    m_xdmf_written = now;
+    m_xdmf_frames = m_frame_times.size();
+  }
 }
 
 void RunOutput::finish(RunStatus status, const std::string& message) {

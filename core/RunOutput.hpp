@@ -7,6 +7,7 @@
 /// final status and renames it to `run.h5` (rename is atomic on POSIX). Text files are
 /// written to a temporary name and renamed the same way.
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -57,7 +58,7 @@ class RunOutput {
   /// Appends a parcel snapshot (group /parcels/frame_<k>).
   void appendParcels(double time, const std::vector<ParcelColumn>& columns);
 
-  /// Flushes HDF5 to disk and rewrites run.xmf (called after each sample).
+  /// Flushes HDF5 to disk (called after each sample); rewrites run.xmf at most every 30 s.
   void flush();
   /// Records the final status, closes and renames run.h5.partial to run.h5. Idempotent.
   void finish(RunStatus status, const std::string& message);
@@ -77,6 +78,8 @@ class RunOutput {
   std::vector<std::pair<std::string, h5::Appendable>> m_fields;  // "time" first, then fields
   std::vector<std::string> m_field_names;
   std::vector<double> m_frame_times;  // kept for the XDMF sidecar after the file is closed
+  std::chrono::steady_clock::time_point m_xdmf_written{};
+  std::size_t m_xdmf_frames = 0;
   h5::Appendable m_parcel_times;
   std::size_t m_parcel_frames = 0;
   bool m_finished = false;

@@ -2,8 +2,10 @@
 # about a minute on 2 cores and still shows the physics: gas and 1 um cohesive particles
 # enter at the bottom of a 50 mm wide riser, parcels collide by DSMC and agglomerate by the
 # Iwadate-Horio critical-velocity rule, the gas feels the particles through drag.
-# Shorter riser (0.25 m), coarser grid (20 x 50), particle step = gas step (1e-5 s), and
-# 500 real particles per parcel instead of 100, so about 10^4 parcels are in the riser.
+# Shorter riser (0.25 m), coarser grid (20 x 50), gas and particle steps of 1e-4 s (the
+# exact exponential drag integrator is stable for dt >> tau_p = 6 us), and 500 real
+# particles per parcel instead of 100, so about 1.6e4 parcels are in the riser at the end.
+# Takes about a minute on 2 cores (8000 steps).
 # Run: ./run.sh   (or: build/app/riser run inputs/quickstart.yaml)
 
 run:
@@ -29,7 +31,7 @@ gas:
   model: kfix
   density: 1.2 kg/m^3
   viscosity: 1.5e-5 Pa s
-  time_step: 1e-5 s
+  time_step: 1e-4 s
   subgrid: {model: deardorff, c_t: 0.1}
   initial: {from_inlet: true}
 
@@ -39,7 +41,7 @@ particles:
   restitution: 0.6
   wall_restitution: 0.6
   real_per_parcel: 500
-  time_step: 1e-5 s
+  time_step: 1e-4 s
   drag: {model: di_felice}
   inlet: {mass_flux: 0.245 kg/m^2/s, velocity: 46 cm/s}
 
