@@ -98,6 +98,7 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   for (auto* a : {&m_dudy, &m_dvdx, &m_qx, &m_qy}) a->assign(ncorner, 0.0);
   m_tx.assign(nc, 0.0);
   m_ty.assign(nc, 0.0);
+  m_dc_row.assign(static_cast<std::size_t>(nx) + 1, 0.0);
   m_eps_u.assign(nu, 1.0);
   m_eps_u_old.assign(nu, 1.0);
   m_eps_v.assign(nv, 1.0);
@@ -440,9 +441,14 @@ void GasSolver::assembleUWith(double dt) {
   double *cap = m_cu.ap.data(), *cae = m_cu.ae.data(), *caw = m_cu.aw.data(), *can = m_cu.an.data();
   double *cas = m_cu.as.data(), *cb = m_cu.b.data();
   const auto col = [nx, px](int i) { return px ? (i < 0 ? i + nx : (i >= nx ? i - nx : i)) : i; };
+  // Each interior face's deferred flux is computed once: the east face of one CV is carried
+  // to the next CV as its west face, and the north faces of a row to the next row (m_dc_row).
+  double* dc_row = m_dc_row.data();
   for (int j = 0; j < ny; ++j) {
     const std::size_t rc = static_cast<std::size_t>(nx) * j;
     const bool north_inside = py || j < ny - 1, south_inside = py || j > 0;
+    double west_dc = 0.0;
+    bool have_west = false;
     for (int i = m_iu_lo; i < m_iu_hi; ++i) {
       const std::size_t P = i + su * j;
       const std::size_t cl = rc + col(i - 1), cr = rc + col(i);
@@ -458,13 +464,21 @@ void GasSolver::assembleUWith(double dt) {
       const double beta_f = 0.5 * (beta[cl] + beta[cr]);
       double ap = kt * e + beta_f * vol + std::max(fe, 0.0) + de + std::max(-fw, 0.0) + dw;
       double bb = kt * eu_old[P] * u_old[P] + 0.5 * (sx[cl] + sx[cr]) * vol - e * ax * (pr[cr] - pr[cl]) + e * body;
-      bb -= deferredFlux<scheme>(fe, u[-1], u[0], u[1], u[2]);
-      bb += deferredFlux<scheme>(fw, u[-2], u[-1], u[0], u[1]);
+      const double east_dc = deferredFlux<scheme>(fe, u[-1], u[0], u[1], u[2]);
+      bb += (have_west ? west_dc : deferredFlux<scheme>(fw, u[-2], u[-1], u[0], u[1])) - east_dc;
+      west_dc = east_dc;
+      have_west = true;
+      // south face first: it reads the north face stored by the previous row
+      const double south_dc = !south_inside ? 0.0
+                              : j > 0     ? dc_row[i]
+                                          : deferredFlux<scheme>(fs, u[-2 * static_cast<std::ptrdiff_t>(sp)],
+                                                                 u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp]);
       double an = 0.0, as = 0.0;
       if (north_inside) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        bb -= deferredFlux<scheme>(fn, u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp], u[2 * sp]);
+        dc_row[i] = deferredFlux<scheme>(fn, u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp], u[2 * sp]);
+        bb -= dc_row[i];
       } else {  // top side: tangential condition on the face half a cell away
         if (top.dirichlet) { ap += 2.0 * dn; bb += 2.0 * dn * top.value; }
         if (fn > 0.0) ap += fn;
@@ -473,7 +487,7 @@ void GasSolver::assembleUWith(double dt) {
       if (south_inside) {
         as = std::max(fs, 0.0) + ds;
         ap += std::max(-fs, 0.0) + ds;
-        bb += deferredFlux<scheme>(fs, u[-2 * static_cast<std::ptrdiff_t>(sp)], u[-static_cast<std::ptrdiff_t>(sp)], u[0], u[sp]);
+        bb += south_dc;
       } else {  // bottom side
         if (bottom.dirichlet) { ap += 2.0 * ds; bb += 2.0 * ds * bottom.value; }
         if (fs < 0.0) ap -= fs;
@@ -507,8 +521,11 @@ void GasSolver::assembleVWith(double dt) {
   const double* vp = m_vpad.data() + GHOSTS + sp * GHOSTS;
   double *cap = m_cv.ap.data(), *cae = m_cv.ae.data(), *caw = m_cv.aw.data(), *can = m_cv.an.data();
   double *cas = m_cv.as.data(), *cb = m_cv.b.data();
+  double* dc_row = m_dc_row.data();  // north deferred fluxes of the previous row (see assembleUWith)
   for (int j = m_jv_lo; j < m_jv_hi; ++j) {
     const bool outlet_face = j == ny;
+    double west_dc = 0.0;
+    bool have_west = false;
     const int rb = py ? (j == 0 ? ny - 1 : j - 1) : j - 1, ra = outlet_face ? ny - 1 : (py && j == ny ? 0 : j);
     const int jn = py && j == ny - 1 ? 0 : j + 1, js = py && j == 0 ? ny - 1 : j - 1;  // neighbouring v rows
     for (int i = 0; i < nx; ++i) {
@@ -528,12 +545,13 @@ void GasSolver::assembleVWith(double dt) {
       double ap = kt * e + beta_f * vol + std::max(-fs, 0.0) + ds;
       double bb = kt * ev_old[P] * v_old[P] + 0.5 * (sy[cb_] + sy[ca]) * vol - e * ay * dp + e * body;
       const double as = std::max(fs, 0.0) + ds;
-      bb += deferredFlux<scheme>(fs, v[-2 * sp], v[-sp], v[0], v[sp]);
+      bb += j > m_jv_lo ? dc_row[i] : deferredFlux<scheme>(fs, v[-2 * sp], v[-sp], v[0], v[sp]);
       double an = 0.0;
       if (!outlet_face) {
         an = std::max(-fn, 0.0) + dn;
         ap += std::max(fn, 0.0) + dn;
-        bb -= deferredFlux<scheme>(fn, v[-sp], v[0], v[sp], v[2 * sp]);
+        dc_row[i] = deferredFlux<scheme>(fn, v[-sp], v[0], v[sp], v[2 * sp]);
+        bb -= dc_row[i];
         // explicit remainder of ∇·(ε τ): ∂y(εμ(∂v/∂y − ⅔∇·u)) + ∂x(εμ ∂u/∂y)
         bb += ay * (ty[ca] - ty[cb_]) + ax * (qy[i + 1 + sc * j] - qy[i + sc * j]);
       } else if (fn > 0.0) {
@@ -541,11 +559,12 @@ void GasSolver::assembleVWith(double dt) {
       } else {
         bb -= fn * v[0];  // backflow carries the current face value (explicit)
       }
-      double ae = 0.0, aw = 0.0;
+      double ae = 0.0, aw = 0.0, east_dc = 0.0;
       if (px || i < nx - 1) {
         ae = std::max(-fe, 0.0) + de;
         ap += std::max(fe, 0.0) + de;
-        bb -= deferredFlux<scheme>(fe, v[-1], v[0], v[1], v[2]);
+        east_dc = deferredFlux<scheme>(fe, v[-1], v[0], v[1], v[2]);
+        bb -= east_dc;
       } else {
         if (right.dirichlet) { ap += 2.0 * de; bb += 2.0 * de * right.value; }
         if (fe > 0.0) ap += fe;
@@ -554,12 +573,14 @@ void GasSolver::assembleVWith(double dt) {
       if (px || i > 0) {
         aw = std::max(fw, 0.0) + dw;
         ap += std::max(-fw, 0.0) + dw;
-        bb += deferredFlux<scheme>(fw, v[-2], v[-1], v[0], v[1]);
+        bb += have_west ? west_dc : deferredFlux<scheme>(fw, v[-2], v[-1], v[0], v[1]);
       } else {
         if (left.dirichlet) { ap += 2.0 * dw; bb += 2.0 * dw * left.value; }
         if (fw < 0.0) ap -= fw;
         else bb += fw * left.value;
       }
+      have_west = px || i < nx - 1;  // this CV's east face is the next one's west face
+      west_dc = east_dc;
       cap[P] = ap;
       cae[P] = ae;
       caw[P] = aw;

@@ -159,6 +159,7 @@ class GasSolver {
   std::vector<double> m_dudy, m_dvdx;     // shear derivatives at the corners
   std::vector<double> m_tx, m_ty;         // explicit parts of ε τ_xx, ε τ_yy per cell
   std::vector<double> m_qx, m_qy;         // explicit parts of ε τ_xy per corner (for u, for v)
+  std::vector<double> m_dc_row;           // deferred fluxes of one row of faces (assembly scratch)
   std::vector<double> m_eps_u, m_eps_v, m_eps_u_old, m_eps_v_old;  // face porosities
   std::vector<double> m_upad, m_vpad;     // velocities with ghost layers
   std::size_t m_upad_stride = 0, m_vpad_stride = 0;
