@@ -720,15 +720,20 @@ void GasSolver::correct() {
   computeFluxes();
 }
 
-// Velocity scale for the residual: the largest face velocity, boundary speed, or what the
-// body forces produce in one step from rest (so a quiescent start has a finite scale).
+// Velocity scale for the residuals: the largest face velocity or boundary speed, the
+// velocity a porosity change drives, or what the body forces produce in one step from rest
+// (so a quiescent start has a finite scale).
 double GasSolver::referenceVelocity(double dt) const {
   double u_ref = 0.0;
   for (double x : m_u) u_ref = std::max(u_ref, std::abs(x));
   for (double x : m_v) u_ref = std::max(u_ref, std::abs(x));
   for (const auto* b : {&m_bc.left, &m_bc.right, &m_bc.bottom, &m_bc.top}) u_ref = std::max(u_ref, std::abs(b->wall_velocity));
+  // the velocity that carries the gas displaced by a porosity change through one face
+  double deps = 0.0;
+  for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
+  u_ref = std::max(u_ref, deps * m_vol / (dt * std::min(m_ax, m_ay)));
   double s_max = 0.0;
-  for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::hypot(m_sx[c], m_sy[c]));
+  for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
   const double rho = m_params.density;
   const double force = std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + s_max;
   return std::max({u_ref, force * dt / rho, 1e-30});

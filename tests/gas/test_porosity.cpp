@@ -179,3 +179,49 @@ TEST(GasGravity, OutletFixesPressureLevel) {
 
 }  // namespace
 }  // namespace riser::gas
+
+namespace riser::gas {
+namespace {
+
+using namespace test;
+
+// Time-varying porosity (particles filling a closed-bottom column): continuity with the
+// ∂ε/∂t term, seed 000 Eq. (1). Per cell ρV(ε − ε_old)/Δt + Σ ρ ε_f u_f·n A = 0 to round-off,
+// and the gas leaving through the outlet per step equals the volume the particles took.
+TEST(GasPorosity, ChangingPorosityDisplacesGasThroughTheOutlet) {
+  const core::Grid grid = core::Grid::uniform(6, 20, 0.006, 0.02, 0.001);
+  core::Boundaries bc;
+  bc.left = bc.right = bc.bottom = wall();
+  bc.top = outlet(0.0);
+  GasParams p = laminar(1.2, 1.5e-5, 1e-4);
+  p.solver.tolerance = 1e-12;
+  p.solver.max_iterations = 100;
+  GasSolver gas(grid, bc, p);
+  gas.advance();  // one step at ε = 1: a setPorosity before the first step sets the initial field
+  std::vector<double> eps_old(grid.cells(), 1.0), eps(grid.cells());
+  for (int s = 1; s <= 10; ++s) {
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i)  // a dense band growing from below, non-uniform across
+        eps[grid.index(i, j)] = 1.0 - 0.002 * s * (1.0 + 0.5 * std::cos(3.0 * i)) * std::exp(-grid.yCentre(j) / 0.005);
+    gas.setPorosity(eps);
+    gas.advance();
+    double taken = 0.0, worst = 0.0, scale = 0.0;
+    for (int j = 0; j < grid.ny; ++j) {
+      for (int i = 0; i < grid.nx; ++i) {
+        const std::size_t c = grid.index(i, j);
+        const double dv = grid.cellVolume() * (eps_old[c] - eps[c]) / p.time_step;  // m^3/s taken by particles
+        taken += dv;
+        scale = std::max(scale, std::abs(dv));
+        worst = std::max(worst, std::abs(gas.volumeOutflow(i, j) - dv));
+      }
+    }
+    EXPECT_LE(worst, 1e-10 * scale) << "step " << s;
+    double out = 0.0;
+    for (int i = 0; i < grid.nx; ++i) out += gas.view().porosity[grid.index(i, grid.ny - 1)] * gas.v()[i + grid.nx * grid.ny] * grid.dx * grid.depth;
+    EXPECT_NEAR(out, taken, 1e-10 * taken) << "step " << s;
+    eps_old = eps;
+  }
+}
+
+}  // namespace
+}  // namespace riser::gas
