@@ -26,6 +26,10 @@ struct DragInput {
   double log_porosity = 0.0;   ///< ln(eps_g), set with porosity (per cell, so the hot loop
                                ///< pays no log per parcel for powers eps^x = exp(x ln eps))
 
+  DragInput() = default;
+  /// Sets log_porosity = ln(porosity), so the two can never disagree.
+  DragInput(double gas_density, double gas_viscosity, double diameter, double porosity, double slip);
+
   /// Particle Reynolds number on the interstitial slip, seed 000 Eq. (9).
   double reynolds() const { return gas_density * diameter * slip / gas_viscosity; }
 };

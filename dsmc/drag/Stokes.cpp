@@ -9,8 +9,11 @@ namespace riser::dsmc {
 // Stokes (1851): F = 3 pi mu d (u - v).
 double stokesCoefficient(const DragInput& in) { return 3.0 * core::PI * in.gas_viscosity * in.diameter; }
 
+DragInput::DragInput(double rho, double mu, double d, double eps, double u)
+    : gas_density(rho), gas_viscosity(mu), diameter(d), porosity(eps), slip(u), log_porosity(std::log(eps)) {}
+
 DragInput makeDragInput(double gas_density, double gas_viscosity, double diameter, double porosity, double slip) {
-  return DragInput{gas_density, gas_viscosity, diameter, porosity, slip, std::log(porosity)};
+  return DragInput(gas_density, gas_viscosity, diameter, porosity, slip);
 }
 
 double Stokes::coefficient(const DragInput& in) const { return stokesCoefficient(in); }

@@ -65,6 +65,14 @@ TEST(DragLaws, CoefficientsArePositiveAndGrowWithSolidsFraction) {
   }
 }
 
+// A DragInput built field by field carries a consistent ln(eps) (the laws use it for eps^x).
+TEST(DragInput, BraceInitialisationSetsTheLogPorosity) {
+  const DragInput in{RHO, MU, D, 0.8, 0.01};
+  EXPECT_DOUBLE_EQ(in.log_porosity, std::log(0.8));
+  for (const auto& name : {"di_felice", "wen_yu", "beetstra"})
+    EXPECT_EQ(law(name)->coefficient(in), law(name)->coefficient(makeDragInput(RHO, MU, D, 0.8, 0.01))) << name;
+}
+
 // di_felice at Re = 100 (eps = 1): c_d0 = (0.63 + 4.8/10)^2 = 1.2321, F = (pi/8) c_d0 rho d^2 u^2.
 TEST(DiFelice, MatchesHandEvaluationWithPiOverEight) {
   const double slip = 100.0 * MU / (RHO * D);
