@@ -71,6 +71,10 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
       bc.right.kind == BoundaryKind::Inlet || bc.right.kind == BoundaryKind::Outlet) {
     throw std::invalid_argument("GasSolver: inlets and outlets are only supported at the bottom and top");
   }
+  if ((bc.left.kind == BoundaryKind::Periodic) != (bc.right.kind == BoundaryKind::Periodic) ||
+      (bc.bottom.kind == BoundaryKind::Periodic) != (bc.top.kind == BoundaryKind::Periodic)) {
+    throw std::invalid_argument("GasSolver: periodic sides come in pairs");
+  }
   if (bc.bottom.kind == BoundaryKind::Outlet || bc.top.kind == BoundaryKind::Inlet) {
     throw std::invalid_argument("GasSolver: the inlet must be at the bottom and the outlet at the top");
   }

@@ -73,5 +73,16 @@ TEST(GasSolver, ViewMatchesStateAndNaNIsReportedWithCellAndStep) {
   }
 }
 
+TEST(GasSolver, RejectsUnsupportedBoundaryLayouts) {
+  const core::Grid grid = core::Grid::uniform(5, 4, 0.005, 0.004, 0.001);
+  const GasParams p = laminar(1.2, 1.5e-5, 1e-4);
+  core::Boundaries half_periodic;
+  half_periodic.left = periodic();
+  EXPECT_THROW(GasSolver(grid, half_periodic, p), std::invalid_argument);
+  core::Boundaries side_inlet;
+  side_inlet.left = inlet(0.1);
+  EXPECT_THROW(GasSolver(grid, side_inlet, p), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace riser::gas
