@@ -186,7 +186,8 @@ int commandPost(const PostCliOptions& options) {
 }
 
 int commandSweep(const SweepOptions& options) {
-  const SweepSpec spec = SweepSpec::load(options.file);
+  SweepSpec spec = SweepSpec::load(options.file);
+  spec.applyCommandLine(options.overrides, options.out);
   if (options.dry_run) {
     printSweepPlan(spec);
     return EXIT_OK;

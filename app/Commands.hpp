@@ -42,6 +42,8 @@ struct SweepOptions {
   bool resume = false;
   bool dry_run = false;
   std::string slurm_script;
+  std::vector<std::string> overrides;      ///< --set: added to the sweep's `set:` for every case
+  std::string out;                         ///< --out: replaces the sweep's `output:`
   std::optional<std::size_t> case_index;  ///< run this case alone (one Slurm array task)
   int threads = 0;                         ///< with case_index: OpenMP threads of the case
 };

@@ -141,6 +141,26 @@ SweepSpec SweepSpec::load(const fs::path& file) {
   return spec;
 }
 
+void SweepSpec::applyCommandLine(const std::vector<std::string>& overrides, const std::string& out) {
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) throw core::ConfigError("--set " + o + ": expected path.to.key=value");
+    common.emplace_back(o.substr(0, eq), o.substr(eq + 1));
+  }
+  if (!out.empty()) output = fs::absolute(out);
+}
+
+namespace {
+
+// The `set:` overrides of every case, as command-line text.
+std::string commonArguments(const SweepSpec& spec) {
+  std::string out;
+  for (const auto& [k, v] : spec.common) out += fmt::format(" --set '{}={}'", k, v);
+  return out;
+}
+
+}  // namespace
+
 // ---- the manifest --------------------------------------------------------------------
 
 namespace {
@@ -436,6 +456,7 @@ void writeSweepTable(const SweepSpec& spec) {
 void printSweepPlan(const SweepSpec& spec) {
   std::printf("sweep %s: base %s, %zu cases, output %s\n", spec.file.c_str(), spec.base.c_str(), spec.cases.size(),
               spec.output.c_str());
+  if (!spec.common.empty()) std::printf("  every case:%s\n", commonArguments(spec).c_str());
   for (std::size_t k = 0; k < spec.cases.size(); ++k) {
     const auto& c = spec.cases[k];
     std::string sets;
@@ -458,9 +479,9 @@ void writeSlurmScript(const SweepSpec& spec, const fs::path& script, const std::
       "#SBATCH --time=24:00:00\n"
       "set -euo pipefail\n"
       "export OMP_NUM_THREADS=${{SLURM_CPUS_PER_TASK:-1}}\n"
-      "exec \"{5}\" sweep \"{0}\" --case \"$SLURM_ARRAY_TASK_ID\" --threads \"$OMP_NUM_THREADS\"\n",
+      "exec \"{5}\" sweep \"{0}\" --out \"{4}\"{6} --case \"$SLURM_ARRAY_TASK_ID\" --threads \"$OMP_NUM_THREADS\"\n",
       spec.file.string(), script.string(), spec.cases.size() - 1, std::max(1, spec.threads_per_case),
-      spec.output.string(), riser);
+      spec.output.string(), riser, commonArguments(spec));
   fs::create_directories(fs::absolute(script).parent_path());
   core::writeFileAtomically(script, text);
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);

@@ -38,6 +38,9 @@ struct SweepSpec {
 
   /// Reads and validates the sweep file (ConfigError with line numbers on bad input).
   static SweepSpec load(const std::filesystem::path& file);
+  /// Adds `--set key=value` overrides (for every case) and replaces the output directory
+  /// when `out` is not empty. A Slurm script written afterwards carries both.
+  void applyCommandLine(const std::vector<std::string>& overrides, const std::string& out);
 };
 
 /// Values of a range spec {from, to, num, log}: num values, linear or logarithmic, ends included.

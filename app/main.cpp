@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--resume", sweep.resume, "skip finished cases, continue interrupted ones");
   sweep_cmd->add_flag("--dry-run", sweep.dry_run, "list the cases and their directories, write nothing");
   sweep_cmd->add_option("--emit-slurm", sweep.slurm_script, "write a Slurm job-array script to this file");
+  sweep_cmd->add_option("--set", sweep.overrides, "override a key of every case: path.to.key=value (repeatable)");
+  sweep_cmd->add_option("--out", sweep.out, "sweep directory (replaces the file's output:)");
   sweep_cmd->add_option("--case", sweep.case_index, "run only case K (what each Slurm array task does)");
   sweep_cmd->add_option("--threads", sweep.threads, "with --case: OpenMP threads of the case");
 
