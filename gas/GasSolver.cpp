@@ -499,7 +499,7 @@ void GasSolver::assembleUWith(double dt) {
       }
       // explicit remainder of ∇·(ε τ): ∂x(εμ(∂u/∂x − ⅔∇·u)) + ∂y(εμ ∂v/∂x)
       bb += ax * (tx[cr] - tx[cl]) + ay * (qx[i + sc * (j + 1)] - qx[i + sc * j]);
-      cap[P] = ap;
+      cap[P] = 1.0 / ap;  // stored inverted: the sweeps multiply
       cae[P] = std::max(-fe, 0.0) + de;
       caw[P] = std::max(fw, 0.0) + dw;
       can[P] = an;
@@ -585,7 +585,7 @@ void GasSolver::assembleVWith(double dt) {
       }
       have_west = px || i < nx - 1;  // this CV's east face is the next one's west face
       west_dc = east_dc;
-      cap[P] = ap;
+      cap[P] = 1.0 / ap;  // stored inverted: the sweeps multiply
       cae[P] = ae;
       caw[P] = aw;
       can[P] = an;
@@ -611,12 +611,12 @@ GasSolver::Stencil GasSolver::vStencil(int i, int j) const {
 }
 
 namespace {
-/// aP φ_P − Σ a_nb φ_nb − b at one face (the momentum residual, in N).
-inline double residualAt(const std::vector<double>& phi, const std::vector<double>& ap, const std::vector<double>& ae,
+/// (aP φ_P − Σ a_nb φ_nb − b) / aP at one face (the momentum residual as a velocity, m/s).
+inline double residualAt(const std::vector<double>& phi, const std::vector<double>& inv_ap, const std::vector<double>& ae,
                          const std::vector<double>& aw, const std::vector<double>& an, const std::vector<double>& as,
                          const std::vector<double>& b, std::size_t P, std::size_t E, std::size_t W, std::size_t N,
                          std::size_t S) {
-  return ap[P] * phi[P] - (ae[P] * phi[E] + aw[P] * phi[W] + an[P] * phi[N] + as[P] * phi[S] + b[P]);
+  return phi[P] - (ae[P] * phi[E] + aw[P] * phi[W] + an[P] * phi[N] + as[P] * phi[S] + b[P]) * inv_ap[P];
 }
 }  // namespace
 
@@ -628,7 +628,7 @@ double GasSolver::momentumResidualU() const {
     for (int i = m_iu_lo; i < m_iu_hi; ++i) {
       const Stencil s = uStencil(i, j);
       const double r = residualAt(m_u, m_cu.ap, m_cu.ae, m_cu.aw, m_cu.an, m_cu.as, m_cu.b, s.P, s.E, s.W, s.N, s.S);
-      worst = std::max(worst, std::abs(r / m_cu.ap[s.P]));
+      worst = std::max(worst, std::abs(r));
     }
   }
   return worst;
@@ -640,7 +640,7 @@ double GasSolver::momentumResidualV() const {
     for (int i = 0; i < m_grid.nx; ++i) {
       const Stencil s = vStencil(i, j);
       const double r = residualAt(m_v, m_cv.ap, m_cv.ae, m_cv.aw, m_cv.an, m_cv.as, m_cv.b, s.P, s.E, s.W, s.N, s.S);
-      worst = std::max(worst, std::abs(r / m_cv.ap[s.P]));
+      worst = std::max(worst, std::abs(r));
     }
   }
   return worst;
@@ -652,7 +652,7 @@ void GasSolver::sweepU() {
   const auto relax = [&](int i, int j) {
     const Stencil s = uStencil(i, j);
     m_u[s.P] = (m_cu.ae[s.P] * m_u[s.E] + m_cu.aw[s.P] * m_u[s.W] + m_cu.an[s.P] * m_u[s.N] +
-                m_cu.as[s.P] * m_u[s.S] + m_cu.b[s.P]) / m_cu.ap[s.P];
+                m_cu.as[s.P] * m_u[s.S] + m_cu.b[s.P]) * m_cu.ap[s.P];
   };
   for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
     for (int j = 0; j < ny; ++j)
@@ -669,7 +669,7 @@ void GasSolver::sweepV() {
   const auto relax = [&](int i, int j) {
     const Stencil s = vStencil(i, j);
     m_v[s.P] = (m_cv.ae[s.P] * m_v[s.E] + m_cv.aw[s.P] * m_v[s.W] + m_cv.an[s.P] * m_v[s.N] +
-                m_cv.as[s.P] * m_v[s.S] + m_cv.b[s.P]) / m_cv.ap[s.P];
+                m_cv.as[s.P] * m_v[s.S] + m_cv.b[s.P]) * m_cv.ap[s.P];
   };
   for (int sweep = 0; sweep < m_params.solver.momentum_sweeps; ++sweep) {
     for (int j = m_jv_lo; j < m_jv_hi; ++j)

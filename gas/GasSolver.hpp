@@ -92,7 +92,7 @@ class GasSolver {
 
  private:
   struct Coefficients {  // one linear equation per face: aP φ = Σ a_nb φ_nb + b
-    std::vector<double> ap, ae, aw, an, as, b;
+    std::vector<double> ap, ae, aw, an, as, b;  // ap holds 1/aP
     void resize(std::size_t n);
   };
   std::size_t iu(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx + 1) * j; }
