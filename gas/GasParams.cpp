@@ -50,7 +50,7 @@ GasParams GasParams::fromYaml(const core::Node& gas) {
   p.body_force_y = bf[1];
   const core::Node sub = gas.child("subgrid");
   p.subgrid_model = sub.choice("model", subgridModelNames(), p.subgrid_model, "subgrid viscosity model");
-  if (p.subgrid_model == "deardorff") p.c_t = DeardorffParams::fromYaml(sub).c_t;
+  p.c_t = DeardorffParams::fromYaml(sub).c_t;  // read for every model so that `c_t` next to `none` is not a typo error
   p.solver = SolverParams::fromYaml(gas.child("solver"));
   p.initial = InitialParams::fromYaml(gas.child("initial"));
   return p;
