@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -277,6 +278,19 @@ int defaultThreads(const SweepSpec& spec, int jobs) {
 
 }  // namespace
 
+namespace {
+
+/// Overlay figures across cases (scripts/sweep_plot.py), when Python with h5py is there.
+void drawOverlay(const SweepSpec& spec) {
+  const fs::path script = fs::path(RISER_SOURCE_DIR) / "scripts" / "sweep_plot.py";
+  if (!fs::exists("/usr/bin/python3") || !fs::exists(script)) return;
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > '{}' 2>&1", script.string(), spec.output.string(),
+                                      (spec.output / "overlay.log").string());
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sweep: overlay figure failed, see overlay.log\n");
+}
+
+}  // namespace
+
 // ---- running -------------------------------------------------------------------------
 
 int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
@@ -306,6 +320,7 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
   };
   std::fprintf(stdout, "sweep: %zu cases (%zu to run), %d at a time, %d threads each, in %s\n", spec.cases.size(),
                todo.size(), options.jobs, threads, spec.output.c_str());
+  std::fflush(stdout);
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepCase& c = *todo[next++];
@@ -338,6 +353,7 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
     progress();
   }
   writeSweepTable(spec);
+  drawOverlay(spec);
   return failed;
 }
 
@@ -385,14 +401,27 @@ json readJson(const fs::path& p) {
   }
 }
 
-// Headline columns of results.md, in this order, where the cases have them.
+// Headline columns of results.md, in this order, where the cases have them (the CSV has all).
 const std::vector<std::string> HEADLINE = {
-    "run.mean_solids_fraction", "post.profiles.mean_solids_fraction",
-    "post.agglomerates.centre_mean_frequency_hz", "post.agglomerates.wall_mean_frequency_hz",
-    "post.agglomerates.centre_mean_time_fraction", "post.agglomerates.wall_mean_time_fraction",
-    "post.velocity_statistics.centre_granular_temperature", "post.velocity_statistics.wall_granular_temperature",
-    "post.collision_frequency.ratio_low_concentration", "post.collision_frequency.ratio_high_concentration",
-    "run.bond_number", "run.agglomerate_number", "run.agglomeration_rate", "run.wall_time_s"};
+    "post.profiles.mean_solids_fraction",
+    "post.agglomerates.r_over_d_0.025_mean_frequency_hz", "post.agglomerates.r_over_d_0.475_mean_frequency_hz",
+    "post.agglomerates.r_over_d_0.025_mean_time_fraction", "post.agglomerates.r_over_d_0.475_mean_time_fraction",
+    "theta_centre", "theta_wall", "collision_ratio_dsmc_kt", "run.agglomerating_fraction",
+    "run.bond_number", "run.agglomerate_number", "run.wall_time_s"};
+
+/// Columns computed from others: granular temperature at the centre and wall probes
+/// (seed 000 Eq. 18 from the fitted sigmas) and the DSMC / kinetic-theory collision ratio.
+void addDerivedColumns(std::map<std::string, double>& row) {
+  auto has = [&](const std::string& k) { return row.count(k) > 0; };
+  for (const auto& [probe, name] : {std::pair{"probe0", "theta_centre"}, {"probe1", "theta_wall"}}) {
+    const std::string ax = std::string("post.velocity.") + probe + "_axial_sigma";
+    const std::string lat = std::string("post.velocity.") + probe + "_lateral_sigma";
+    if (has(ax) && has(lat)) row[name] = row[ax] * row[ax] / 3.0 + 2.0 * row[lat] * row[lat] / 3.0;
+  }
+  if (has("post.collisions.dsmc_rate_per_particle") && has("post.collisions.kt_rate_per_particle")) {
+    row["collision_ratio_dsmc_kt"] = row["post.collisions.dsmc_rate_per_particle"] / row["post.collisions.kt_rate_per_particle"];
+  }
+}
 
 }  // namespace
 
@@ -405,6 +434,7 @@ void writeSweepTable(const SweepSpec& spec) {
     const fs::path dir = spec.output / c.name;
     flattenNumbers(readJson(dir / "summary.json"), "run", row);
     flattenNumbers(readJson(dir / "post" / "summary.json"), "post", row);
+    addDerivedColumns(row);
     for (const auto& [k, v] : row) {
       if (std::find(columns.begin(), columns.end(), k) == columns.end()) columns.push_back(k);
     }
