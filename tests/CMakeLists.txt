@@ -16,7 +16,7 @@ function(riser_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core gas agglomeration dsmc postproc app)
+foreach(module core gas agglomeration dsmc dem postproc app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
