@@ -86,21 +86,34 @@ nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, 
 }  // namespace
 
 int commandRun(const RunOptions& options) {
-  if (!options.restart.empty()) {
-    std::fprintf(stderr, "error: --restart: checkpoint/restart is not available yet (tracked in the coupled-riser issue)\n");
-    return EXIT_BAD_INPUT;
+  if (options.restart.empty() && isVerificationCase(options.config)) return runVerificationCase(options);
+  // A restart continues RUN_DIR from its checkpoint with the configuration the run resolved
+  // (config.yaml), plus any --set (e.g. a later run.end_time).
+  const bool restart = !options.restart.empty();
+  const fs::path dir = restart ? fs::path(options.restart)
+                       : options.out.empty() ? fs::path("runs") / fs::path(options.config).stem()
+                                             : fs::path(options.out);
+  if (restart && !fs::exists(dir / "checkpoint.h5")) {
+    throw core::ConfigError(fmt::format("--restart {}: no checkpoint.h5 there", dir.string()));
   }
-  if (isVerificationCase(options.config)) return runVerificationCase(options);
-  Case c = Case::load(options.config, options.overrides);
+  Case c = Case::load(restart ? (dir / "config.yaml").string() : options.config, options.overrides);
   const int threads = options.threads.value_or(c.run.threads);
   if (threads > 0) omp_set_num_threads(threads);
-  const fs::path dir = options.out.empty() ? fs::path("runs") / fs::path(options.config).stem() : fs::path(options.out);
   const Derived derived = Derived::of(c);
-  core::RunOutput out(dir, c.grid, options.overwrite);
+  Simulation sim(c);
+  std::unique_ptr<core::RunOutput> out;
+  if (restart) {
+    const core::ResumePoint at = sim.loadCheckpoint((dir / "checkpoint.h5").string());
+    out = std::make_unique<core::RunOutput>(dir, c.grid, at);
+  } else {
+    out = std::make_unique<core::RunOutput>(dir, c.grid, options.overwrite);
+    fs::remove(dir / "checkpoint.h5");
+  }
   auto log = runLogger(dir);
-  out.writeConfig(c.config.resolvedYaml(), c.config.sourceText(), c.source);
-  writeRunAttributes(out, c);
-  log->info("riser-dsmc {}: {} -> {}", RISER_VERSION, c.source, dir.string());
+  out->writeConfig(c.config.resolvedYaml(), c.config.sourceText(), c.source);
+  writeRunAttributes(*out, c);
+  log->info("riser-dsmc {}: {} -> {}{}", RISER_VERSION, c.source, dir.string(),
+            restart ? fmt::format(" (restarted at t = {:.6g} s)", sim.time()) : "");
   log->info("grid {} x {} ({} x {} m, depth {:.3g} m), gas {} dt {:.3g} s, particles dt {:.3g} s ({} sub-steps), "
             "{} threads, end {:.4g} s",
             c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
@@ -109,27 +122,29 @@ int commandRun(const RunOptions& options) {
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  Simulation sim(c);
-  core::Progress progress(stderr, 0.0, c.run.end_time);
+  core::Progress progress(stderr, sim.time(), c.run.end_time);
   RunTotals totals;
   std::string status = "completed";
   try {
-    totals = sim.run(out, &progress, g_stop);
+    totals = sim.run(*out, &progress, g_stop, (dir / "checkpoint.h5").string());
   } catch (const BlowUp& e) {
     log->error("run stopped: {}", e.what());
-    out.finish(core::RunStatus::Failed, e.what());
+    out->finish(core::RunStatus::Failed, e.what());
     core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, "failed").dump(2) + "\n");
     log->error("everything up to the last sample is kept in {}", (dir / "run.h5").string());
     return EXIT_RUN_FAILED;
   }
   if (g_stop.load()) status = "interrupted";
-  out.finish(status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
-             status == "completed" ? "" : "stopped by a signal");
+  out->finish(status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
+              status == "completed" ? "" : "stopped by a signal; continue with riser run --restart " + dir.string());
   core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
-  log->info("{}: {:.4g} s simulated in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
+  log->info("{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
             status, totals.simulated_time, totals.wall_time,
             totals.wall_time > 0 ? totals.parcel_steps / totals.wall_time : 0.0, totals.collisions, totals.agglomerating);
-  if (status != "completed") return EXIT_RUN_FAILED;
+  if (status != "completed") {
+    log->info("checkpoint written; continue with: riser run --restart {}", dir.string());
+    return EXIT_RUN_FAILED;
+  }
   if (c.run.post && !options.no_post) {
     const auto summary = postproc::runPost(dir.string(), c.post);
     log->info("post-processing: {} analyses, {} files in {}{}", summary.analyses.size(), summary.files.size(),

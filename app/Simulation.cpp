@@ -184,14 +184,16 @@ void Simulation::writeParcels(core::RunOutput& out) const {
                              {"agglomerate", "1", agglomerate}});
 }
 
-RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop) {
+RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,
+                          const std::string& checkpoint) {
   const RunSettings& rs = m_case.run;
   const double dt = m_case.gas.time_step;
   const long end_step = std::lround(rs.end_time / dt);
   const long series_every = stepsIn(rs.series_interval, dt);
   const long fields_every = stepsIn(rs.sample_interval, dt);
   const long parcels_every = rs.parcel_snapshot_interval > 0 ? stepsIn(rs.parcel_snapshot_interval, dt) : 0;
-  declareOutputs(out);
+  const long checkpoint_every = rs.checkpoint_interval > 0 ? stepsIn(rs.checkpoint_interval, dt) : 0;
+  if (!out.resumed()) declareOutputs(out);
   const auto wall_start = std::chrono::steady_clock::now();
   auto sample = [&](long step) {
     if (step % series_every == 0) writeSeries(out);
@@ -199,15 +201,19 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
     if (parcels_every > 0 && step % parcels_every == 0) writeParcels(out);
     if (step % series_every == 0 || step % fields_every == 0) out.flush();
   };
-  sample(0);
+  if (!out.resumed()) sample(0);
   while (static_cast<long>(m_gas_steps) < end_step && !stop.load()) {
     gasStep();
     const long step = static_cast<long>(m_gas_steps);
     if (step % series_every == 0) checkParcels();
     sample(step);
+    if (!checkpoint.empty() && checkpoint_every > 0 && step % checkpoint_every == 0) {
+      saveCheckpoint(checkpoint, out.written());
+    }
     if (progress) progress->update(m_time, step, static_cast<long>(m_particles.parcels().size()));
   }
   if (progress) progress->done();
+  if (!checkpoint.empty()) saveCheckpoint(checkpoint, out.written());
   RunTotals t;
   t.simulated_time = m_time;
   t.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -48,7 +48,17 @@ class Simulation {
 
   /// Runs until run.end_time or until `stop` becomes true; samples into `out`.
   /// Throws BlowUp (after the output got the last good sample).
-  RunTotals run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop);
+  /// With `checkpoint` non-empty, a checkpoint is written there every
+  /// run.checkpoint_interval, at the end, and when `stop` ends the run.
+  RunTotals run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,
+                const std::string& checkpoint = {});
+
+  /// Writes everything needed to continue bit-identically to `path` (atomically: a
+  /// temporary file renamed), with the output's sample counts (app/Checkpoint.cpp).
+  void saveCheckpoint(const std::string& path, const core::ResumePoint& written) const;
+  /// Restores a checkpoint written by saveCheckpoint() into this freshly built simulation
+  /// of the same case; returns the sample counts to truncate the output to.
+  core::ResumePoint loadCheckpoint(const std::string& path);
 
   const dsmc::Parcels& parcels() const { return m_particles.parcels(); }
   const dsmc::ParcelBalance& balance() const { return m_particles.balance(); }

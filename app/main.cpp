@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   auto* run_cmd = cli.add_subcommand("run", "Run a simulation from a YAML configuration");
-  run_cmd->add_option("config", run.config, "YAML configuration file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("config", run.config, "YAML configuration file (not needed with --restart)")->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out, "run directory (default runs/<config name>)");
   run_cmd->add_option("--set", run.overrides, "override a key: path.to.key=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: run.threads, 0 = all cores)");
@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : EXIT_BAD_INPUT;
   }
 
+  if (*run_cmd && run.config.empty() && run.restart.empty()) {
+    std::fprintf(stderr, "error: riser run needs CONFIG (or --restart RUN_DIR)\n");
+    return EXIT_BAD_INPUT;
+  }
   try {
     if (*run_cmd) return commandRun(run);
     if (*config_cmd) return commandConfig(config);

@@ -99,6 +99,7 @@ class Appendable {
   /// Drops frames beyond `frames` (restart from a checkpoint taken earlier).
   void truncate(hsize_t frames);
   hsize_t frames() const { return m_frames; }
+  bool valid() const { return m_dataset.valid(); }
 
  private:
   Handle m_dataset;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -65,6 +66,47 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, bool overwrite) : m_
   writeGrid();
   m_series.emplace_back("time", h5::Appendable(root, "time_series/time", {}, "s"));
   m_fields.emplace_back("time", h5::Appendable(root, "fields/time", {}, "s"));
+}
+
+RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& at) : m_dir(dir), m_grid(grid) {
+  if (fs::exists(m_dir / FINAL)) fs::rename(m_dir / FINAL, m_dir / PARTIAL);
+  if (!fs::exists(m_dir / PARTIAL)) throw std::runtime_error(m_dir.string() + " holds no run.h5 to continue");
+  m_file = std::make_unique<h5::File>((m_dir / PARTIAL).string(), h5::Mode::ReadWrite);
+  const hid_t root = m_file->id();
+  h5::setAttribute(root, "status", std::string_view("running"));
+  h5::setAttribute(root, "status_message", std::string_view("restarted from a checkpoint"));
+  auto reopen = [&](const std::string& group, hsize_t frames, auto& list) {
+    for (const auto& name : h5::members(root, group)) {
+      auto set = h5::Appendable::open(root, group + "/" + name);
+      if (set.frames() < frames) throw std::runtime_error(group + "/" + name + " is shorter than the checkpoint");
+      set.truncate(frames);
+      list.emplace_back(name, std::move(set));
+    }
+  };
+  reopen("time_series", at.series, m_series);
+  reopen("fields", at.fields, m_fields);
+  // "time" first, as the constructor of a new run orders them.
+  for (auto* list : {&m_series, &m_fields}) {
+    std::stable_partition(list->begin(), list->end(), [](const auto& e) { return e.first == "time"; });
+  }
+  for (const auto& [name, set] : m_fields) {
+    if (name != "time") m_field_names.push_back(name);
+  }
+  const auto times = h5::readArray(root, "fields/time");
+  m_frame_times.assign(times.data.begin(), times.data.end());
+  if (h5::exists(root, "parcels/time")) {
+    m_parcel_times = h5::Appendable::open(root, "parcels/time");
+    for (hsize_t k = at.parcels; k < m_parcel_times.frames(); ++k) {
+      H5Ldelete(root, fmt::format("parcels/frame_{}", k).c_str(), H5P_DEFAULT);
+    }
+    m_parcel_times.truncate(at.parcels);
+  }
+  m_parcel_frames = at.parcels;
+  m_resumed = true;
+}
+
+ResumePoint RunOutput::written() const {
+  return {m_series.empty() ? 0 : m_series.front().second.frames(), m_frame_times.size(), m_parcel_frames};
 }
 
 RunOutput::~RunOutput() {
@@ -147,7 +189,7 @@ void RunOutput::appendFields(double time, const std::map<std::string, std::span<
 }
 
 void RunOutput::appendParcels(double time, const std::vector<ParcelColumn>& columns) {
-  if (m_parcel_frames == 0) m_parcel_times = h5::Appendable(m_file->id(), "parcels/time", {}, "s");
+  if (m_parcel_frames == 0 && !m_parcel_times.valid()) m_parcel_times = h5::Appendable(m_file->id(), "parcels/time", {}, "s");
   auto g = h5::group(m_file->id(), fmt::format("parcels/frame_{}", m_parcel_frames));
   h5::setAttribute(g.id(), "time", time);
   for (const auto& c : columns) h5::writeArray(g.id(), c.name, c.values, {c.values.size()}, c.units);

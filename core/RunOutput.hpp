@@ -32,11 +32,22 @@ struct ParcelColumn {
 
 enum class RunStatus { Running, Completed, Failed, Interrupted };
 
+/// How many samples of each kind a checkpoint had written: a restarted run truncates the
+/// file to these and appends from there.
+struct ResumePoint {
+  hsize_t series = 0;   ///< time-series samples
+  hsize_t fields = 0;   ///< field frames
+  hsize_t parcels = 0;  ///< parcel snapshots
+};
+
 class RunOutput {
  public:
   /// Creates `dir` and `run.h5.partial` in it. Refuses (std::runtime_error) a directory
   /// that already holds a run unless `overwrite`.
   RunOutput(const std::filesystem::path& dir, const Grid& grid, bool overwrite);
+  /// Reopens the run in `dir` (run.h5 or run.h5.partial) to continue it from a
+  /// checkpoint: every dataset is truncated to `at`, the status is set back to running.
+  RunOutput(const std::filesystem::path& dir, const Grid& grid, const ResumePoint& at);
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -66,6 +77,10 @@ class RunOutput {
   const std::filesystem::path& directory() const { return m_dir; }
   std::filesystem::path h5Path() const;
   std::size_t fieldFrames() const;
+  /// Samples written so far (what a checkpoint records).
+  ResumePoint written() const;
+  /// True for an output reopened to continue a run (its datasets are already declared).
+  bool resumed() const { return m_resumed; }
 
  private:
   void writeGrid();
@@ -83,6 +98,7 @@ class RunOutput {
   h5::Appendable m_parcel_times;
   std::size_t m_parcel_frames = 0;
   bool m_finished = false;
+  bool m_resumed = false;
 };
 
 std::string toString(RunStatus status);

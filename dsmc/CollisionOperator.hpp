@@ -63,6 +63,8 @@ class CollisionOperator {
 
   const CollisionCounters& counters() const { return m_counters; }
   void resetCounters() { m_counters.reset(); }
+  /// Continues a checkpointed run with its counters (per-cell arrays must have grid.cells() entries).
+  void restoreCounters(const CollisionCounters& counters) { m_counters = counters; }
   /// Largest load (per-parcel probability or NTC candidates per parcel) of the last step.
   double lastMaxLoad() const { return m_last_max_load; }
   /// Steps in which the load exceeded its warning threshold.

@@ -32,6 +32,14 @@ std::size_t Parcels::add(const ParcelState& p) {
   return m_x.size() - 1;
 }
 
+std::size_t Parcels::addWithId(const ParcelState& p, std::uint64_t id) {
+  const std::uint64_t next = m_next_id;
+  const std::size_t k = add(p);
+  m_id[k] = id;
+  m_next_id = next;
+  return k;
+}
+
 std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags) {
   if (flags.size() != size()) throw std::invalid_argument("Parcels::removeFlagged: one flag per parcel");
   std::size_t out = 0;

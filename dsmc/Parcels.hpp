@@ -63,6 +63,11 @@ class Parcels {
   void reserve(std::size_t n);
   /// Appends a parcel, gives it the next id and returns its index. Invalidates the sort.
   std::size_t add(const ParcelState& p);
+  /// Appends a parcel with a given id (restoring a checkpoint); ids stay unique only if
+  /// the caller restores them all and then setNextId().
+  std::size_t addWithId(const ParcelState& p, std::uint64_t id);
+  /// Sets the id the next add() gives (restoring a checkpoint).
+  void setNextId(std::uint64_t id) { m_next_id = id; }
   /// Removes every parcel whose flag is non-zero, keeping the order of the rest (stable
   /// compaction, so results do not depend on how removal was scheduled).
   std::size_t removeFlagged(std::span<const std::uint8_t> flags);

@@ -83,6 +83,13 @@ class ParticlePhase {
   const core::Grid& grid() const { return m_setup.grid; }
   /// Particle steps taken so far (the step part of every random key).
   std::uint64_t stepIndex() const { return m_step; }
+  /// Continues a checkpointed run: the parcels must already be restored into parcels();
+  /// sets the step index (random keys), the parcel balance and the collision counters.
+  void restore(std::uint64_t step, const ParcelBalance& balance, const CollisionCounters& counters) {
+    m_step = step;
+    m_boundaries.restoreBalance(balance);
+    m_collisions.restoreCounters(counters);
+  }
   /// Sum over real particles of m v (x, y, z), kg m/s.
   Eigen::Vector3d momentum() const;
   /// Sum over real particles of m |v|^2 / 2, J.

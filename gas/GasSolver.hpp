@@ -86,6 +86,13 @@ class GasSolver {
   void setState(std::span<const double> u, std::span<const double> v, std::span<const double> p);
 
   double time() const { return m_time; }
+  /// Continues a checkpointed run: sets the solver's time and step count, after setState()
+  /// and setPorosity() have restored the fields (the step count decides whether a porosity
+  /// update also sets the previous porosity, which only the very first one does).
+  void setClock(double time, long step) {
+    m_time = time;
+    m_step = step;
+  }
   long step() const { return m_step; }
   const GasParams& params() const { return m_params; }
   const core::Grid& grid() const { return m_grid; }

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <string>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/Hdf5.hpp"
 
@@ -114,4 +116,72 @@ TEST(Cli, VerifyListsCasesAndRunsOne) {
                             dir.string());
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_TRUE(fs::exists(dir / "verification.json"));
+}
+
+namespace {
+
+/// Every dataset under `group` of two run files, compared bit for bit.
+void expectSameDatasets(const fs::path& a, const fs::path& b, const std::string& group) {
+  namespace h5 = riser::core::h5;
+  h5::File fa(a.string(), h5::Mode::Read), fb(b.string(), h5::Mode::Read);
+  const auto names = h5::members(fa.id(), group);
+  ASSERT_FALSE(names.empty()) << group;
+  EXPECT_EQ(names, h5::members(fb.id(), group));
+  for (const auto& name : names) {
+    const auto x = h5::readArray(fa.id(), group + "/" + name), y = h5::readArray(fb.id(), group + "/" + name);
+    EXPECT_EQ(x.dims, y.dims) << group << "/" << name;
+    EXPECT_TRUE(x.data == y.data) << group << "/" << name << " differs";
+  }
+}
+
+}  // namespace
+
+// Issue 7: a run stopped at 9 ms and restarted to 20 ms is bit-identical to one that ran
+// 20 ms without stopping (the checkpoint is not on a field-frame boundary on purpose).
+TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
+  const fs::path full = fs::temp_directory_path() / "riser_restart_full";
+  const fs::path part = fs::temp_directory_path() / "riser_restart_part";
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post").status, 0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() + " --overwrite --no-post --set run.end_time=9ms").status, 0);
+  const auto r = runRiser("run --restart " + part.string() + " --no-post --set run.end_time=20ms");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* group : {"time_series", "fields", "parcels/frame_2"}) {
+    expectSameDatasets(full / "run.h5", part / "run.h5", group);
+  }
+  expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", "parcels");
+}
+
+TEST(Cli, SigtermWritesACheckpointAndTheRunContinues) {
+  const fs::path dir = fs::temp_directory_path() / "riser_sigterm";
+  fs::remove_all(dir);
+  const std::string cmd = std::string(RISER_BINARY) + " run " + TINY + " --out " + dir.string() +
+                          " --no-post --set run.end_time=100 --set run.checkpoint_interval=5ms > " +
+                          (fs::temp_directory_path() / "riser_sigterm.log").string() + " 2>&1 & echo $!";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  int pid = 0;
+  ASSERT_EQ(std::fscanf(pipe, "%d", &pid), 1);
+  ::pclose(pipe);
+  // Wait for the first periodic checkpoint, then stop the run.
+  for (int k = 0; k < 600 && !fs::exists(dir / "checkpoint.h5"); ++k) ::usleep(50000);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.h5"));
+  ::usleep(200000);
+  ::kill(pid, SIGTERM);
+  for (int k = 0; k < 600 && !fs::exists(dir / "run.h5"); ++k) ::usleep(50000);
+  ASSERT_TRUE(fs::exists(dir / "run.h5"));  // finalised, not left as .partial
+  ::usleep(200000);
+  double stopped_at = 0.0;
+  {
+    riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
+    EXPECT_EQ(riser::core::h5::stringAttribute(f.id(), ".", "status"), "interrupted");
+    stopped_at = riser::core::h5::readArray(f.id(), "time_series/time").data.back();
+  }
+  EXPECT_GT(stopped_at, 0.0);
+  const auto r = runRiser("run --restart " + dir.string() + " --no-post --set run.end_time=" +
+                          std::to_string(stopped_at + 0.005));
+  EXPECT_EQ(r.status, 0) << r.output;
+  riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
+  EXPECT_EQ(riser::core::h5::stringAttribute(f.id(), ".", "status"), "completed");
+  const auto t = riser::core::h5::readArray(f.id(), "time_series/time").data;
+  EXPECT_NEAR(t.back(), stopped_at + 0.005, 1e-9);
+  for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]);  // no duplicated samples
 }
