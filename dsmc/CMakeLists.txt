@@ -28,3 +28,4 @@ target_include_directories(riser_dsmc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riser_dsmc
   PUBLIC riser_core riser_gas riser_agglomeration Eigen3::Eigen OpenMP::OpenMP_CXX spdlog::spdlog
   PRIVATE riser_warnings)
+add_subdirectory(dem)
