@@ -206,3 +206,20 @@ double AgglomerateTracker::meanAgglomerateSize() const {
 }
 
 }  // namespace riser::agglomeration
+
+namespace riser::agglomeration {
+
+std::vector<std::pair<ParcelId, ParcelId>> AgglomerateTracker::bonds() const {
+  std::vector<std::pair<ParcelId, ParcelId>> out;
+  out.reserve(m_bond_count);
+  for (Slot s = 0; s < m_bonds.size(); ++s) {
+    if (!m_live[s]) continue;
+    for (Slot t : m_bonds[s]) {
+      if (m_id[s] < m_id[t]) out.emplace_back(m_id[s], m_id[t]);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace riser::agglomeration

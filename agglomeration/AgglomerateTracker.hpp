@@ -83,6 +83,8 @@ class AgglomerateTracker {
   std::size_t agglomerateCount() const;
   std::size_t parcelCount() const { return m_index.size(); }
   std::size_t bondCount() const { return m_bond_count; }
+  /// Every bond once, as (smaller id, larger id), sorted (for checkpoints: bond() them again).
+  std::vector<std::pair<ParcelId, ParcelId>> bonds() const;
 
  private:
   using Slot = std::uint32_t;

@@ -37,6 +37,11 @@ Case Case::fromConfig(core::Config config, const std::string& source) {
   c.scheme = dsmc::makeCollisionScheme(collision);
   const agglomeration::ParticleMaterial material{c.particles.density, c.particles.diameter, c.particles.restitution};
   c.rule = agglomeration::makeCollisionRule(root.child("agglomeration"), c.cohesion, material);
+  c.tracking = agglomeration::TrackingParams::fromYaml(root.child("agglomeration"));
+  if (c.tracking.move_as_one_body) {
+    root.child("agglomeration").child("tracking").fail("move_as_one_body",
+        "moving bonded parcels as one body is not implemented in the run loop yet (the model is agglomeration::fractalBody)");
+  }
   c.post = postproc::PostOptions::fromYaml(root.child("postproc"));
 
   // Checks across sections.

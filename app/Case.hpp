@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "agglomeration/AgglomerateTracker.hpp"
 #include "agglomeration/CohesionParams.hpp"
 #include "agglomeration/CollisionRule.hpp"
 #include "app/RunSettings.hpp"
@@ -38,6 +39,7 @@ struct Case {
   std::string coupling;    ///< explicit | implicit (drag source on the gas)
   agglomeration::CohesionParams cohesion;
   dsmc::CollisionParams collision;
+  agglomeration::TrackingParams tracking;
   postproc::PostOptions post;
   std::unique_ptr<dsmc::DragLaw> drag;
   std::unique_ptr<dsmc::CollisionScheme> scheme;

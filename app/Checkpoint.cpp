@@ -66,6 +66,15 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
     }
     std::vector<std::int64_t> ids(p.id().begin(), p.id().end());
     h5::writeArray(root, "parcels/id", std::span<const std::int64_t>(ids), {ids.size()}, "1");
+    if (m_tracker) {
+      std::vector<std::int64_t> a, b;
+      for (const auto& [i, j] : m_tracker->bonds()) {
+        a.push_back(i);
+        b.push_back(j);
+      }
+      h5::writeArray(root, "bonds/a", std::span<const std::int64_t>(a), {a.size()}, "1");
+      h5::writeArray(root, "bonds/b", std::span<const std::int64_t>(b), {b.size()}, "1");
+    }
     h5::writeArray(root, "solids_fraction_samples", m_solids_fraction_samples, {m_solids_fraction_samples.size()}, "1");
     if (const gas::GasSolver* solver = m_gas->solver()) {
       h5::writeArray(root, "gas/u", solver->u(), {solver->u().size()}, "m/s");
@@ -110,6 +119,12 @@ core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
   m_time = h5::numberAttribute(root, ".", "time");
   m_parcel_steps = h5::numberAttribute(root, ".", "parcel_steps");
   m_solids_fraction_samples = h5::readArray(root, "solids_fraction_samples").data;
+  if (m_tracker && h5::exists(root, "bonds/a")) {
+    const auto a = h5::readArray(root, "bonds/a").data, b = h5::readArray(root, "bonds/b").data;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      m_tracker->bond(static_cast<agglomeration::ParcelId>(a[k]), static_cast<agglomeration::ParcelId>(b[k]));
+    }
+  }
   // Porosity from the restored parcels equals the gas's porosity at the checkpoint.
   m_particles.porosity(m_porosity);
   if (gas::GasSolver* solver = m_gas->solver()) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_map>
 
 
 namespace riser::app {
@@ -45,6 +46,10 @@ Simulation::Simulation(Case& c)
   m_beta.assign(cells, 0.0);
   m_sx.assign(cells, 0.0);
   m_sy.assign(cells, 0.0);
+  if (c.tracking.enabled) {
+    m_tracker = std::make_unique<agglomeration::AgglomerateTracker>();
+    m_particles.track(m_tracker.get());
+  }
   m_particles.placeInitial();
   // A parcel faster than this is a blow-up, not physics (risers run at a few m/s).
   m_max_speed = std::max(50.0, 50.0 * c.boundaries.bottom.gas_velocity);
@@ -88,11 +93,47 @@ void Simulation::checkParcels() const {
   }
 }
 
+Simulation::AgglomerateStats Simulation::agglomerateStats() const {
+  AgglomerateStats s;
+  const auto ids = m_particles.parcels().id();
+  if (ids.empty()) return s;
+  // Members per agglomerate (keyed by its smallest parcel id), over parcels in the domain.
+  std::unordered_map<std::int64_t, std::size_t> members;
+  std::size_t singles = 0;
+  for (std::uint64_t id : ids) {
+    const std::int64_t a = m_tracker ? m_tracker->agglomerateId(static_cast<agglomeration::ParcelId>(id)) : -1;
+    if (a < 0) ++singles;
+    else ++members[a];
+  }
+  // P(A) = A N_a(A) / N_p (seed 002 Eq. 22, per size); a "member" count of 1 means the rest
+  // of its agglomerate has left the domain, so it is counted as single.
+  std::vector<double> histogram(2, 0.0);
+  histogram[1] = static_cast<double>(singles);
+  std::size_t in_agglomerates = 0;
+  for (const auto& [root, n] : members) {
+    if (histogram.size() <= n) histogram.resize(n + 1, 0.0);
+    histogram[n] += 1.0;
+    if (n >= 2) {
+      in_agglomerates += n;
+      s.count += 1.0;
+      s.largest = std::max(s.largest, static_cast<double>(n));
+    }
+  }
+  const double total = static_cast<double>(ids.size());
+  s.size_distribution.assign(histogram.size(), 0.0);
+  for (std::size_t a = 1; a < histogram.size(); ++a) s.size_distribution[a] = a * histogram[a] / total;
+  s.fraction = static_cast<double>(in_agglomerates) / total;
+  s.mean_size = s.count > 0 ? static_cast<double>(in_agglomerates) / s.count : 0.0;
+  if (s.largest == 0.0) s.largest = 1.0;
+  return s;
+}
+
 void Simulation::declareOutputs(core::RunOutput& out) const {
   for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
            {"parcels", "count"}, {"injected", "count"}, {"exited", "count"}, {"mass_in", "kg"}, {"mass_out", "kg"},
            {"collisions", "count"}, {"agglomerating_collisions", "count"}, {"kinetic_energy", "J"},
-           {"gas_iterations", "count"}, {"gas_residual", "1"}}) {
+           {"gas_iterations", "count"}, {"gas_residual", "1"}, {"agglomerated_fraction", "1"},
+           {"agglomerates", "count"}, {"largest_agglomerate", "count"}, {"mean_agglomerate_size", "count"}}) {
     out.addSeries(name, units);
   }
   for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
@@ -108,6 +149,7 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
 void Simulation::writeSeries(core::RunOutput& out) {
   const auto& b = m_particles.balance();
   const auto& c = m_particles.collisions().counters();
+  const AgglomerateStats a = agglomerateStats();
   out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles.parcels().size())},
                             {"injected", static_cast<double>(b.injected)},
                             {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
@@ -117,7 +159,11 @@ void Simulation::writeSeries(core::RunOutput& out) {
                             {"agglomerating_collisions", static_cast<double>(c.total_agglomerating)},
                             {"kinetic_energy", m_particles.kineticEnergy()},
                             {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
-                            {"gas_residual", m_last_gas.residual}});
+                            {"gas_residual", m_last_gas.residual},
+                            {"agglomerated_fraction", a.fraction},
+                            {"agglomerates", a.count},
+                            {"largest_agglomerate", a.largest},
+                            {"mean_agglomerate_size", a.mean_size}});
 }
 
 void Simulation::writeFields(core::RunOutput& out) {
@@ -177,11 +223,16 @@ void Simulation::writeParcels(core::RunOutput& out) const {
   const dsmc::Parcels& parcels = m_particles.parcels();
   const std::size_t n = parcels.size();
   std::vector<double> ids(n), agglomerate(n, -1.0);
-  for (std::size_t k = 0; k < n; ++k) ids[k] = static_cast<double>(parcels.id()[k]);
+  for (std::size_t k = 0; k < n; ++k) {
+    ids[k] = static_cast<double>(parcels.id()[k]);
+    if (m_tracker) agglomerate[k] = static_cast<double>(m_tracker->agglomerateId(static_cast<agglomeration::ParcelId>(parcels.id()[k])));
+  }
+  const AgglomerateStats stats = agglomerateStats();
   out.appendParcels(m_time, {{"x", "m", parcels.x()}, {"y", "m", parcels.y()}, {"u", "m/s", parcels.u()},
                              {"v", "m/s", parcels.v()}, {"w", "m/s", parcels.w()},
                              {"diameter", "m", parcels.diameter()}, {"id", "1", ids},
-                             {"agglomerate", "1", agglomerate}});
+                             {"agglomerate", "1", agglomerate},
+                             {"size_distribution", "1", stats.size_distribution}});
 }
 
 RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,

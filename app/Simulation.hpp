@@ -71,11 +71,18 @@ class Simulation {
   void writeFields(core::RunOutput& out);
   void writeParcels(core::RunOutput& out) const;
   void checkParcels() const;
+  /// Agglomerate statistics over the parcels in the domain: eta, count, largest, mean size, P(A).
+  struct AgglomerateStats {
+    double fraction = 0.0, count = 0.0, largest = 0.0, mean_size = 0.0;
+    std::vector<double> size_distribution;
+  };
+  AgglomerateStats agglomerateStats() const;
 
   Case& m_case;
   const core::Grid& m_grid;
   std::unique_ptr<GasPhase> m_gas;
   dsmc::ParticlePhase m_particles;
+  std::unique_ptr<agglomeration::AgglomerateTracker> m_tracker;  ///< bonds of agglomerating collisions
   std::vector<double> m_porosity, m_beta, m_sx, m_sy;
   gas::StepReport m_last_gas;
   double m_time = 0.0;

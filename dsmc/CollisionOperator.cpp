@@ -48,13 +48,15 @@ double carnahanStarling(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * 
 
 SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
                                  const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                                 std::uint64_t bin)
+                                 std::uint64_t bin, std::vector<CollisionEvent>* events)
     : m_u(parcels.u().data() + begin),
       m_v(parcels.v().data() + begin),
       m_w(parcels.w().data() + begin),
       m_d(parcels.diameter().data() + begin),
       m_rho(parcels.density().data() + begin),
       m_weight(parcels.weight().data() + begin),
+      m_id(parcels.id().data() + begin),
+      m_events(events),
       m_count(count),
       m_kernel_per_weight(kernel_per_weight),
       m_rule(rule),
@@ -137,7 +139,9 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
   m_v[b] = pair.v_j.y();
   m_w[b] = pair.v_j.z();
   ++m_collisions;
-  if (outcome == agglomeration::Outcome::Agglomerate) ++m_agglomerating;
+  const bool agglomerated = outcome == agglomeration::Outcome::Agglomerate;
+  if (agglomerated) ++m_agglomerating;
+  if (m_events) m_events->push_back({m_id[a], m_id[b], agglomerated});
 }
 
 // --- the loop -------------------------------------------------------------------------
@@ -159,6 +163,10 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
   const auto* diameter = parcels.diameter().data();
   // Reads/writes the velocities of each cell's own parcels only; counters of cell c are
   // written by the thread that owns c. No allocation.
+  if (m_log_events) {
+    m_events.resize(n_cells);
+    for (auto& e : m_events) e.clear();  // keeps the capacity: no allocation once warm
+  }
 #pragma omp parallel for schedule(dynamic, 8) reduction(max : max_load) reduction(+ : step_collisions, step_agglomerating)
   for (std::size_t c = 0; c < n_cells; ++c) {
     const std::size_t begin = parcels.cellStart(c), count = parcels.cellCount(c);
@@ -175,7 +183,8 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
       const std::size_t bin = c * n_sub + s;
       const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
       if (n < 2) continue;
-      SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin);
+      SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
+                          m_log_events ? &m_events[c] : nullptr);
       m_scheme->collideSubcell(sub);
       m_counters.collisions[c] += sub.m_collisions;
       m_counters.agglomerating[c] += sub.m_agglomerating;

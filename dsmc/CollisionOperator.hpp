@@ -70,6 +70,10 @@ class CollisionOperator {
   /// Steps in which the load exceeded its warning threshold.
   std::uint64_t warnedSteps() const { return m_warned_steps; }
   const CollisionScheme& scheme() const { return *m_scheme; }
+  /// Keeps a log of the events of each step, per gas cell (for agglomerate tracking).
+  void logEvents(bool on) { m_log_events = on; }
+  /// The events of the last collide(), per gas cell, each cell's in the order they happened.
+  const std::vector<std::vector<CollisionEvent>>& events() const { return m_events; }
   const CollisionParams& params() const { return m_params; }
 
  private:
@@ -80,6 +84,8 @@ class CollisionOperator {
   const agglomeration::CollisionRule& m_rule;
   CollisionCounters m_counters;
   double m_last_max_load = 0.0;
+  bool m_log_events = false;
+  std::vector<std::vector<CollisionEvent>> m_events;
   std::uint64_t m_warned_steps = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 #include <string_view>
 
 #include "agglomeration/CollisionRule.hpp"
@@ -17,6 +18,12 @@ class Parcels;
 
 /// The framework's view of one sub-cell during one step, handed to a scheme. Indices a, b
 /// are local to the sub-cell, 0 <= a < size(). Not thread-shared: one per sub-cell visit.
+/// One resolved collision, for agglomerate tracking: the two parcel ids and the outcome.
+struct CollisionEvent {
+  std::uint64_t a = 0, b = 0;
+  bool agglomerated = false;
+};
+
 class SubcellCollider {
  public:
   /// Parcels in this sub-cell.
@@ -56,13 +63,15 @@ class SubcellCollider {
   friend class CollisionOperator;
   SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
                   const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                  std::uint64_t bin);
+                  std::uint64_t bin, std::vector<CollisionEvent>* events);
   double* m_u;
   double* m_v;
   double* m_w;
   const double* m_d;
   const double* m_rho;
   const double* m_weight;
+  const std::uint64_t* m_id;
+  std::vector<CollisionEvent>* m_events;  ///< the gas cell's event log, or nullptr when off
   std::size_t m_count;
   double m_kernel_per_weight;
   double m_max_weight = 0.0;

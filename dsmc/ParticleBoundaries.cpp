@@ -79,7 +79,14 @@ void ParticleBoundaries::apply(Parcels& parcels) {
     ++(below ? m_balance.exited_bottom : m_balance.exited_top);
     m_balance.mass_out += w[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
   }
-  if (leaving > 0) parcels.removeFlagged(m_leaving);
+  m_removed_ids.clear();
+  if (leaving > 0) {
+    const auto ids = parcels.id();
+    for (std::size_t k = 0; k < m_leaving.size(); ++k) {
+      if (m_leaving[k]) m_removed_ids.push_back(ids[k]);
+    }
+    parcels.removeFlagged(m_leaving);
+  }
 }
 
 void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step) {

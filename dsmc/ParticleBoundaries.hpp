@@ -44,6 +44,8 @@ class ParticleBoundaries {
   void placeInitial(Parcels& parcels, std::uint64_t seed);
 
   const ParcelBalance& balance() const { return m_balance; }
+  /// Ids of the parcels the last apply() removed.
+  const std::vector<std::uint64_t>& removedIds() const { return m_removed_ids; }
   /// Continues a checkpointed run with its balance.
   void restoreBalance(const ParcelBalance& balance) { m_balance = balance; }
   /// Inlet cross-section width x depth, m^2.
@@ -57,6 +59,7 @@ class ParticleBoundaries {
   ParticleParams m_particles;
   ParcelBalance m_balance;
   std::vector<std::uint8_t> m_leaving;
+  std::vector<std::uint64_t> m_removed_ids;
 };
 
 }  // namespace riser::dsmc

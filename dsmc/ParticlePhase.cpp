@@ -40,12 +40,25 @@ ParticlePhase::ParticlePhase(ParticlePhaseSetup setup)
   m_exchange.resize(m_setup.grid.cells());
 }
 
+void ParticlePhase::track(agglomeration::AgglomerateTracker* tracker) {
+  m_tracker = tracker;
+  m_collisions.logEvents(tracker != nullptr);
+}
+
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
 
 void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
   const Binning binning = m_collisions.binning();
   m_parcels.sortByBin(binning);
   m_collisions.collide(m_parcels, dt, m_setup.seed, m_step);
+  if (m_tracker) {
+    for (const auto& cell : m_collisions.events()) {
+      for (const auto& e : cell) {
+        m_tracker->recordCollision(static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
+                                   e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
+      }
+    }
+  }
   std::span<const double> extra;
   if (m_cohesive) {
     m_cohesive->compute(m_parcels, binning, m_extra_force);
@@ -53,6 +66,9 @@ void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
   }
   m_motion.advance(m_parcels, gas, dt, m_exchange, extra);
   m_boundaries.apply(m_parcels);
+  if (m_tracker) {
+    for (std::uint64_t id : m_boundaries.removedIds()) m_tracker->removeParcel(static_cast<agglomeration::ParcelId>(id));
+  }
   m_boundaries.inject(m_parcels, dt, m_setup.seed, m_step);
   ++m_step;
 }

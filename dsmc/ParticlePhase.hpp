@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "agglomeration/AgglomerateTracker.hpp"
 #include "agglomeration/CohesionForceLaw.hpp"
 #include "agglomeration/CollisionRule.hpp"
 #include "core/Boundaries.hpp"
@@ -54,6 +55,11 @@ class ParticlePhase {
   explicit ParticlePhase(ParticlePhaseSetup setup);
   ParticlePhase(const ParticlePhase&) = delete;  // members point into m_setup
   ParticlePhase& operator=(const ParticlePhase&) = delete;
+
+  /// Feeds every collision and every parcel leaving the domain to `tracker` (nullptr: off).
+  /// Events are applied serially in cell order after each DSMC step, so the bond graph does
+  /// not depend on the thread count. `tracker` must outlive the phase.
+  void track(agglomeration::AgglomerateTracker* tracker);
 
   /// Places `particles.initial` (call once before the first step).
   void placeInitial();
@@ -105,6 +111,7 @@ class ParticlePhase {
   DragExchange m_exchange;
   std::vector<double> m_extra_force;
   std::uint64_t m_step = 0;
+  agglomeration::AgglomerateTracker* m_tracker = nullptr;
 };
 
 }  // namespace riser::dsmc

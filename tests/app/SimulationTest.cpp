@@ -72,6 +72,17 @@ TEST(Simulation, TinyRiserWritesTheDocumentedLayoutAndBalancesParcels) {
   EXPECT_GT(centre, 0.46);
   EXPECT_LT(centre, 0.46 * 1.6);
   EXPECT_TRUE(h5::exists(file.id(), "parcels/frame_2/x"));
+  // Agglomerate tracking: P(A) sums to one and eta is consistent with it.
+  const auto pa = h5::readArray(file.id(), "parcels/frame_2/size_distribution").data;
+  double sum = 0.0;
+  for (double p : pa) sum += p;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  const auto eta = h5::readArray(file.id(), "time_series/agglomerated_fraction").data;
+  const auto ids = h5::readArray(file.id(), "parcels/frame_2/agglomerate").data;
+  double bonded = 0;
+  for (double a : ids) bonded += a >= 0 ? 1 : 0;
+  EXPECT_NEAR(1.0 - pa[1], eta[20], 1e-12);  // frame 2 (t = 20 ms) is series sample 20
+  EXPECT_GE(bonded, (1.0 - pa[1]) * ids.size() - 0.5);
 }
 
 TEST(Simulation, ResultsDoNotDependOnThreadCount) {
