@@ -9,7 +9,7 @@ BUILD_DIR="${RISER_BUILD_DIR:-$ROOT/build}"
 PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libfftw3-dev libhdf5-dev libgsl-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev librandom123-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev librandom123-dev nlohmann-json3-dev
   python3 python3-numpy python3-matplotlib python3-h5py hdf5-tools
 )
 
