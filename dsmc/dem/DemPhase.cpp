@@ -210,7 +210,7 @@ void DemPhase::buildCells() {
   // Dilute systems: cells of about one particle each, so the stencil does not visit (many)
   // empty cells; dense systems: the interaction range.
   const double per_particle = std::sqrt(g.width * g.height / static_cast<double>(std::max<std::size_t>(m_parcels.size(), 1)));
-  const double automatic = std::max(m_max_diameter + m_range_extra, per_particle);
+  const double automatic = std::max(m_max_diameter + m_range_extra, std::min(per_particle, std::min(g.width, g.height) / 3.0));
   const double range = m_setup.dem.cell_size > 0.0 ? std::max(m_setup.dem.cell_size, m_max_diameter + m_range_extra)
                                                    : automatic;
   m_ncx = std::max(1, static_cast<int>(g.width / range));
