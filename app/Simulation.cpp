@@ -128,6 +128,39 @@ Simulation::AgglomerateStats Simulation::agglomerateStats() const {
   return s;
 }
 
+std::vector<double> Simulation::subcellTemperature() const {
+  // The velocity variance DSMC actually samples: within each collision sub-cell, about the
+  // sub-cell mean (3 components, unbiased), averaged over the cell's sub-cells weighted by
+  // their parcels. Differs from the cell variance when the mean velocity varies across the
+  // cell (docs/validation.md).
+  const dsmc::Binning binning = m_particles.collisions().binning();
+  const std::size_t bins = binning.bins(), per_cell = static_cast<std::size_t>(binning.subcellsPerCell());
+  std::vector<double> n(bins, 0.0), sum(3 * bins, 0.0), sum2(3 * bins, 0.0);
+  const dsmc::Parcels& p = m_particles.parcels();
+  const std::span<const double> vel[3] = {p.u(), p.v(), p.w()};
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t b = binning.binOf(p.x()[k], p.y()[k]);
+    n[b] += 1.0;
+    for (int d = 0; d < 3; ++d) {
+      sum[3 * b + d] += vel[d][k];
+      sum2[3 * b + d] += vel[d][k] * vel[d][k];
+    }
+  }
+  std::vector<double> theta(m_grid.cells(), 0.0), weight(m_grid.cells(), 0.0);
+  for (std::size_t b = 0; b < bins; ++b) {
+    if (n[b] < 2.0) continue;
+    double var = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double mean = sum[3 * b + d] / n[b];
+      var += std::max(0.0, (sum2[3 * b + d] - n[b] * mean * mean) / (n[b] - 1.0));
+    }
+    theta[b / per_cell] += n[b] * var / 3.0;
+    weight[b / per_cell] += n[b];
+  }
+  for (std::size_t c = 0; c < theta.size(); ++c) theta[c] = weight[c] > 0 ? theta[c] / weight[c] : 0.0;
+  return theta;
+}
+
 void Simulation::declareOutputs(core::RunOutput& out) const {
   for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
            {"parcels", "count"}, {"injected", "count"}, {"exited", "count"}, {"mass_in", "kg"}, {"mass_out", "kg"},
@@ -141,7 +174,8 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
            {"parcel_count", "count"}, {"solids_velocity_x", "m/s"}, {"solids_velocity_y", "m/s"},
            {"solids_velocity_z", "m/s"}, {"solids_velocity_var_x", "m^2/s^2"}, {"solids_velocity_var_y", "m^2/s^2"},
            {"solids_velocity_var_z", "m^2/s^2"}, {"granular_temperature", "m^2/s^2"}, {"collisions", "count"},
-           {"agglomerating_collisions", "count"}, {"parcel_steps", "count"}}) {
+           {"agglomerating_collisions", "count"}, {"parcel_steps", "count"},
+           {"granular_temperature_subcell", "m^2/s^2"}}) {
     out.addField(name, units);
   }
 }
@@ -199,6 +233,7 @@ void Simulation::writeFields(core::RunOutput& out) {
     theta[c] = (var[0][c] + var[1][c] + var[2][c]) / 3.0;  // seed 001 Eq. (6)
     solids[c] = 1.0 - m_porosity[c];
   }
+  const std::vector<double> theta_sub = subcellTemperature();
   m_gas->cellVelocity(gx, gy);
   const auto& counters = m_particles.collisions().counters();
   for (std::size_t c = 0; c < cells; ++c) {
@@ -212,7 +247,8 @@ void Simulation::writeFields(core::RunOutput& out) {
                             {"solids_velocity_z", mean[2]}, {"solids_velocity_var_x", var[0]},
                             {"solids_velocity_var_y", var[1]}, {"solids_velocity_var_z", var[2]},
                             {"granular_temperature", theta}, {"collisions", coll},
-                            {"agglomerating_collisions", aggl}, {"parcel_steps", steps}});
+                            {"agglomerating_collisions", aggl}, {"parcel_steps", steps},
+                            {"granular_temperature_subcell", theta_sub}});
   m_particles.collisions().resetCounters();
   double mean_solids = 0.0;
   for (double s : solids) mean_solids += s;

@@ -77,6 +77,8 @@ class Simulation {
     std::vector<double> size_distribution;
   };
   AgglomerateStats agglomerateStats() const;
+  /// Per cell: the 3-component velocity variance within the DSMC sub-cells (m^2/s^2).
+  std::vector<double> subcellTemperature() const;
 
   Case& m_case;
   const core::Grid& m_grid;
