@@ -4,10 +4,11 @@
 ///
 /// Normal: F_n = K delta^{3/2} + alpha sqrt(m* K) delta^{1/4} d(delta)/dt, K = (4/3) E* sqrt(R*).
 /// The damped Hertz oscillator is scale-free, so e depends on alpha alone. Seed 002 Eq. (14)
-/// gives alpha = sqrt(5) beta(e) (S_n = 2 E* sqrt(R* delta) = (3/2) K delta^{1/2}), which does
-/// not return e (docs/dem.md, Seed errata); with `damping: exact` (default) alpha is found once
-/// by bisection on the dimensionless ODE X'' = -X^{3/2} - alpha X^{1/4} X', so the measured
-/// restitution equals the input. `damping: seed002` keeps the paper's coefficient.
+/// gives alpha = sqrt(5) beta(e) (S_n = 2 E* sqrt(R* delta) = (3/2) K delta^{1/2}). With
+/// `damping: exact` (default) alpha is instead found once by bisection on the dimensionless
+/// ODE X'' = -X^{3/2} - alpha X^{1/4} X', so e is the input by construction; the two agree to
+/// ~1e-6 in e for 0.1 <= e <= 1 (docs/dem.md), so `damping: seed002` is the paper's choice
+/// kept for comparison, not a correction.
 
 #include <memory>
 

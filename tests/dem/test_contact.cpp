@@ -61,12 +61,14 @@ TEST_P(HeadOnRestitution, LinearSpringDashpotReturnsInputRestitution) {
   const double e = GetParam();
   const HeadOn r = headOn(test::linearLaw(e), 0.5, STEPS);
   EXPECT_NEAR(r.restitution, e, TOL * e);
+  RecordProperty("e_measured", std::to_string(r.restitution));
 }
 
 TEST_P(HeadOnRestitution, HertzMindlinReturnsInputRestitution) {
   const double e = GetParam();
   const HeadOn r = headOn(test::hertzLaw(e), 0.5, STEPS);
   EXPECT_NEAR(r.restitution, e, TOL * e);
+  RecordProperty("e_measured", std::to_string(r.restitution));
 }
 
 // seed 002 Eq. (14)'s coefficient: the simulation must reproduce the restitution of the
@@ -90,6 +92,7 @@ TEST(ContactDuration, LinearMatchesDampedOscillator) {
   const HeadOn r = headOn(test::linearLaw(e), 0.5, STEPS);
   // Zero crossings interpolated linearly: error O(dt^2 a) per crossing << 1% of t_c.
   EXPECT_NEAR(r.duration, expected, 0.01 * expected);
+  RecordProperty("duration_ratio", std::to_string(r.duration / expected));
 }
 
 TEST(ContactDuration, HertzMatchesElasticHertz) {
@@ -121,6 +124,7 @@ TEST(ContactDuration, HertzMatchesElasticHertz) {
     }
     // 2.87 vs 2.868: 0.07%; discretisation as above; so 1%.
     EXPECT_NEAR(tc, expected, 0.01 * expected) << "v = " << v;
+    RecordProperty("duration_ratio_v" + std::to_string(v), std::to_string(tc / expected));
     EXPECT_NEAR(dem.contactDuration(), tc, 0.01 * tc);
     const double u = dem.parcels().u()[1] - dem.parcels().u()[0];
     EXPECT_NEAR(u, v, 1e-3 * v);  // elastic: energy conserved
@@ -160,7 +164,9 @@ TEST(ObliqueImpact, SlidingLimitTransfersCoulombImpulse) {
   // O(theta g_t/g_n) = 2e-3) and integration (2e-3): tolerance 1%.
   const double mu = 0.075, e = 0.96, g_n = 1.0, g_t = 1.0;
   const double expected = -2.5 * mu * (1.0 + e) * g_n;
-  EXPECT_NEAR(obliqueSpinChange(mu, g_n, g_t, e, 0.33), expected, 0.01 * std::abs(expected));
+  const double measured = obliqueSpinChange(mu, g_n, g_t, e, 0.33);
+  EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
+  RecordProperty("spin_ratio", std::to_string(measured / expected));
 }
 
 TEST(ObliqueImpact, StickingLimitReversesWithTangentialRestitution) {
@@ -170,7 +176,9 @@ TEST(ObliqueImpact, StickingLimitReversesWithTangentialRestitution) {
   // Errors as above (integration 2e-3, normal turn g_t t_c/d = 1e-4): tolerance 1%.
   const double g_n = 1.0, g_t = 0.05, e_t = 0.33;
   const double expected = -5.0 / 7.0 * (1.0 + e_t) * g_t;
-  EXPECT_NEAR(obliqueSpinChange(100.0, g_n, g_t, 0.96, e_t), expected, 0.01 * std::abs(expected));
+  const double measured = obliqueSpinChange(100.0, g_n, g_t, 0.96, e_t);
+  EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
+  RecordProperty("spin_ratio", std::to_string(measured / expected));
 }
 
 TEST(ContactLaws, EveryLawIsSelectableByName) {
