@@ -222,3 +222,41 @@ TEST(TimeStep, RayleighRule) {
 
 }  // namespace
 }  // namespace riser::dem
+
+namespace riser::dem {
+namespace {
+
+/// A particle hitting the wall x = 0 head-on at speed v; returns -u_after/u_before.
+double wallRestitution(std::unique_ptr<ContactLaw> law, double v) {
+  DemPhaseSetup s = test::periodicSetup(40 * DIAMETER, std::move(law), STEPS);
+  s.sides.left.kind = s.sides.right.kind = core::BoundaryKind::Wall;
+  DemPhase dem(std::move(s));
+  dem.add({{.x = 0.6 * DIAMETER, .y = 20 * DIAMETER, .u = -v, .diameter = DIAMETER, .density = test::DENSITY}});
+  for (int n = 0; n < 1000000 && !(dem.counters().total_wall_collisions > 0 && dem.contacts().empty()); ++n)
+    dem.step(dem.timeStep());
+  return dem.parcels().u()[0] / v;
+}
+
+TEST(WallContact, WallRestitutionIsSeed001Value) {
+  // Seed 001 Table 1 e_w = 0.86; a wall is m* = m, R* = R; same discretisation bound: 1%.
+  const double e_w = 0.86;
+  EXPECT_NEAR(wallRestitution(test::linearLaw(0.96), 0.5), e_w, 0.01 * e_w);
+  EXPECT_NEAR(wallRestitution(test::hertzLaw(0.96), 0.5), e_w, 0.01 * e_w);
+}
+
+TEST(Setup, FromYamlSelectsDemContactAndStep) {
+  const core::Config cfg = core::Config::fromString(
+      "particles: {diameter: 0.85 mm, density: 2500 kg/m^3}\n"
+      "collision:\n  model: dem\n  steps_per_contact: 40\n"
+      "  contact: {model: hertz_mindlin, young_modulus: 1e7 Pa, restitution: 0.9}\n");
+  const core::Grid grid = core::Grid::uniform(4, 4, 40 * DIAMETER, 40 * DIAMETER, DIAMETER);
+  DemPhaseSetup s = DemPhaseSetup::fromYaml(cfg.root(), grid, core::Boundaries::periodicBox(), nullptr);
+  EXPECT_EQ(s.contact->name(), "hertz_mindlin");
+  EXPECT_DOUBLE_EQ(s.dem.steps_per_contact, 40.0);
+  EXPECT_DOUBLE_EQ(s.reference_diameter, 0.85e-3);
+  DemPhase dem(std::move(s));
+  EXPECT_NEAR(dem.timeStep() * 40.0, dem.contactDuration(), 1e-12 * dem.contactDuration());
+}
+
+}  // namespace
+}  // namespace riser::dem
