@@ -406,7 +406,8 @@ const std::vector<std::string> HEADLINE = {
     "post.profiles.mean_solids_fraction",
     "post.agglomerates.r_over_d_0.025_mean_frequency_hz", "post.agglomerates.r_over_d_0.475_mean_frequency_hz",
     "post.agglomerates.r_over_d_0.025_mean_time_fraction", "post.agglomerates.r_over_d_0.475_mean_time_fraction",
-    "theta_centre", "theta_wall", "collision_ratio_dsmc_kt", "run.agglomerating_fraction",
+    "theta_centre", "theta_wall", "collision_ratio_dsmc_kt", "collision_ratio_dsmc_kt_subcell",
+    "run.agglomerating_fraction",
     "run.bond_number", "run.agglomerate_number", "run.wall_time_s"};
 
 /// Columns computed from others: granular temperature at the centre and wall probes
@@ -420,6 +421,10 @@ void addDerivedColumns(std::map<std::string, double>& row) {
   }
   if (has("post.collisions.dsmc_rate_per_particle") && has("post.collisions.kt_rate_per_particle")) {
     row["collision_ratio_dsmc_kt"] = row["post.collisions.dsmc_rate_per_particle"] / row["post.collisions.kt_rate_per_particle"];
+    if (has("post.collisions.kt_rate_per_particle_subcell")) {
+      row["collision_ratio_dsmc_kt_subcell"] =
+          row["post.collisions.dsmc_rate_per_particle"] / row["post.collisions.kt_rate_per_particle_subcell"];
+    }
   }
 }
 

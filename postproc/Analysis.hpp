@@ -49,6 +49,8 @@ class Analysis {
   virtual std::string name() const = 0;
   /// Fields this analysis reads in frame(); missing ones make runPost skip it with a note.
   virtual std::vector<Field> fields() const = 0;
+  /// Fields read when the run has them (frame data is an empty span otherwise).
+  virtual std::vector<Field> optionalFields() const { return {}; }
   /// Passes over the window's field frames (0: fields unused).
   virtual int passes() const { return 1; }
   /// Called before each pass.

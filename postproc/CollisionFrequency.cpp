@@ -16,7 +16,8 @@ double collisionFrequencyPerPair(double eps, double d, double theta) {
 void CollisionFrequency::begin(int /*pass*/, const RunInfo& info) {
   const std::size_t cells = info.grid().cells();
   m_diameter = info.run.particles().diameter;
-  for (auto* v : {&m_eps, &m_collisions, &m_steps, &m_kt, &m_weight, &m_theta}) v->assign(cells, 0.0);
+  for (auto* v : {&m_eps, &m_collisions, &m_steps, &m_kt, &m_weight, &m_theta, &m_kt_sub}) v->assign(cells, 0.0);
+  m_have_sub = info.run.hasField(Field::GranularTemperatureSubcell);
   m_frames = 0;
   m_first = true;
 }
@@ -37,6 +38,7 @@ void CollisionFrequency::frame(int /*pass*/, const FieldFrame& f) {
     m_kt[c] += n[c] * collisionRatePerParticle(eps[c], m_diameter, theta);
     m_weight[c] += n[c];
     m_theta[c] += n[c] * theta;
+    if (m_have_sub) m_kt_sub[c] += n[c] * collisionRatePerParticle(eps[c], m_diameter, f[Field::GranularTemperatureSubcell][c]);
   }
   m_first = false;
   ++m_frames;
@@ -51,7 +53,8 @@ void CollisionFrequency::finish(const RunInfo& info, PostOutput& out) {
   for (std::size_t c = 0; c < cells; ++c) mean_eps[c] = m_frames ? m_eps[c] / static_cast<double>(m_frames) : 0.0;
   const LogBins bins = logBinsFor(mean_eps, m_bins);
   const auto nb = static_cast<std::size_t>(bins.bins);
-  std::vector<double> col(nb, 0.0), steps(nb, 0.0), kt(nb, 0.0), w(nb, 0.0), theta(nb, 0.0), eps(nb, 0.0);
+  std::vector<double> col(nb, 0.0), steps(nb, 0.0), kt(nb, 0.0), w(nb, 0.0), theta(nb, 0.0), eps(nb, 0.0),
+      kt_sub(nb, 0.0);
   for (std::size_t c = 0; c < cells; ++c) {
     const int b = bins.index(mean_eps[c]);
     if (b < 0) continue;
@@ -59,12 +62,14 @@ void CollisionFrequency::finish(const RunInfo& info, PostOutput& out) {
     col[k] += m_collisions[c];
     steps[k] += m_steps[c];
     kt[k] += m_kt[c];
+    kt_sub[k] += m_kt_sub[c];
     w[k] += m_weight[c];
     theta[k] += m_theta[c];
     eps[k] += m_weight[c] * mean_eps[c];
   }
   Column ce{"solids_fraction", "1", {}}, cd{"dsmc_rate", "1/s", {}}, ck{"kt_rate", "1/s", {}},
-      cs{"kt_rate_at_mean", "1/s", {}}, cr{"ratio", "1", {}}, ct{"theta", "m^2/s^2", {}}, cc{"collisions", "count", {}};
+      cs{"kt_rate_at_mean", "1/s", {}}, cr{"ratio", "1", {}}, ct{"theta", "m^2/s^2", {}}, cc{"collisions", "count", {}},
+      cks{"kt_rate_subcell", "1/s", {}}, crs{"ratio_subcell", "1", {}};
   for (std::size_t k = 0; k < nb; ++k) {
     if (w[k] <= 0.0) continue;
     const double e = eps[k] / w[k], th = theta[k] / w[k];
@@ -77,10 +82,27 @@ void CollisionFrequency::finish(const RunInfo& info, PostOutput& out) {
     cr.values.push_back(ktk > 0.0 ? dsmc / ktk : std::nan(""));
     ct.values.push_back(th);
     cc.values.push_back(col[k]);
+    if (m_have_sub) {
+      const double kts = kt_sub[k] / w[k];
+      cks.values.push_back(kts);
+      crs.values.push_back(kts > 0.0 ? dsmc / kts : std::nan(""));
+    }
   }
-  out.table("collisions/by_mean_concentration", {ce, cd, ck, cs, cr, ct, cc});
-  double all_col = 0.0, all_steps = 0.0, all_kt = 0.0, all_w = 0.0;
-  for (std::size_t k = 0; k < nb; ++k) { all_col += col[k]; all_steps += steps[k]; all_kt += kt[k]; all_w += w[k]; }
+  std::vector<Column> columns{ce, cd, ck, cs, cr, ct, cc};
+  if (m_have_sub) {
+    columns.push_back(cks);
+    columns.push_back(crs);
+  }
+  out.table("collisions/by_mean_concentration", columns);
+  double all_col = 0.0, all_steps = 0.0, all_kt = 0.0, all_w = 0.0, all_kt_sub = 0.0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    all_col += col[k];
+    all_steps += steps[k];
+    all_kt += kt[k];
+    all_w += w[k];
+    all_kt_sub += kt_sub[k];
+  }
+  if (m_have_sub) out.summary(name(), "kt_rate_per_particle_subcell", all_w > 0 ? all_kt_sub / all_w : std::nan(""));
   out.summary(name(), "dsmc_rate_per_particle", have_dt && all_steps > 0 ? 2.0 * all_col / (all_steps * dt) : std::nan(""));
   out.summary(name(), "kt_rate_per_particle", all_w > 0 ? all_kt / all_w : std::nan(""));
   out.summary(name(), "particle_time_step", have_dt ? dt : std::nan(""));

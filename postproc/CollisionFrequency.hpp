@@ -39,6 +39,8 @@ class CollisionFrequency : public Analysis {
     return {Field::SolidsFraction, Field::ParcelCount, Field::SolidsVelocityVarX, Field::SolidsVelocityVarY,
             Field::Collisions, Field::ParcelSteps};
   }
+  /// The sub-cell θ (what DSMC samples) gives a second kinetic-theory curve when present.
+  std::vector<Field> optionalFields() const override { return {Field::GranularTemperatureSubcell}; }
   void begin(int pass, const RunInfo& info) override;
   void frame(int pass, const FieldFrame& frame) override;
   void finish(const RunInfo& info, PostOutput& out) override;
@@ -48,6 +50,8 @@ class CollisionFrequency : public Analysis {
   double m_diameter = 0.0;
   std::vector<double> m_eps, m_collisions, m_steps;  ///< Σ ε_s, Σ collisions, Σ parcel_steps per cell
   std::vector<double> m_kt, m_weight, m_theta;        ///< Σ n ν_KT, Σ n, Σ n θ per cell (n >= 2)
+  std::vector<double> m_kt_sub;                       ///< Σ n ν_KT(θ_subcell) per cell
+  bool m_have_sub = false;
   long m_frames = 0;
   bool m_first = true;  ///< the first window frame's counts belong to the interval before the window
 };

@@ -17,7 +17,7 @@ constexpr std::array<const char*, FIELD_COUNT> FIELD_NAMES{
     "solids_fraction",      "gas_velocity_x",       "gas_velocity_y",       "pressure",
     "parcel_count",         "solids_velocity_x",    "solids_velocity_y",    "solids_velocity_z",
     "solids_velocity_var_x", "solids_velocity_var_y", "solids_velocity_var_z", "granular_temperature",
-    "collisions",           "agglomerating_collisions", "parcel_steps"};
+    "collisions",           "agglomerating_collisions", "parcel_steps", "granular_temperature_subcell"};
 
 constexpr std::array<const char*, 8> PARCEL_DATASETS{"x", "y", "u", "v", "w", "diameter", "id", "agglomerate"};
 

@@ -32,8 +32,9 @@ enum class Field {
   Collisions,
   AgglomeratingCollisions,
   ParcelSteps,
+  GranularTemperatureSubcell,
 };
-inline constexpr std::size_t FIELD_COUNT = 15;
+inline constexpr std::size_t FIELD_COUNT = 16;
 /// Dataset name below /fields, e.g. "solids_fraction".
 const char* fieldName(Field f);
 

@@ -75,6 +75,9 @@ void fieldPass(int pass, const RunInfo& info, const std::vector<Analysis*>& acti
     for (Field f : a->fields()) {
       if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
     }
+    for (Field f : a->optionalFields()) {
+      if (info.run.hasField(f) && std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
+    }
   }
   const std::size_t cells = info.grid().cells();
   const std::size_t frames = info.times.size();
