@@ -87,6 +87,9 @@ struct SyntheticRun {
                              "agglomerating_collisions", "parcel_steps"}) {
       sets.emplace(name, h5::Appendable(f, std::string("fields/") + name, frame_dims, "1"));
     }
+    for (const auto& [name, values] : fields) {  // optional fields (e.g. granular_temperature_subcell)
+      if (!sets.count(name)) sets.emplace(name, h5::Appendable(f, "fields/" + name, frame_dims, "1"));
+    }
     const std::vector<double> zero(grid.cells(), 0.0);
     for (std::size_t k = 0; k < frames; ++k) {
       time.append(times[k]);

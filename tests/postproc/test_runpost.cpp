@@ -58,6 +58,28 @@ test::SyntheticRun steadyRun() {
 
 double firstValue(hid_t f, const std::string& path) { return h5::readArray(f, path).data.at(0); }
 
+// With the optional sub-cell theta (the variance DSMC samples) a second kinetic-theory
+// curve appears: 2 f_c scales with sqrt(theta), so theta_sub = 0.005 gives half the
+// theta = 0.02 value, 19636.713 / 2 = 9818.357 1/s; without the field there is no column.
+TEST(RunPost, SubcellTemperatureGivesASecondKineticTheoryCurve) {
+  const std::string dir = test::freshDir("subcell");
+  test::SyntheticRun run = steadyRun();
+  run.field("granular_temperature_subcell", 0.005);
+  run.write(dir + "/run.h5");
+  PostOptions o;
+  o.figures = false;
+  runPost(dir, o);
+  h5::File post(dir + "/post/post.h5", h5::Mode::Read);
+  // Eq. (19) per cell uses the cell's Eq. (18) theta (0.02) and the sub-cell theta (0.005).
+  EXPECT_NEAR(firstValue(post.id(), "collisions/by_mean_concentration/kt_rate_subcell"), 19636.713334727156 / 2, 1e-6);
+  EXPECT_NEAR(firstValue(post.id(), "collisions/by_mean_concentration/ratio_subcell"), 1e4 / (19636.713334727156 / 2), 1e-9);
+  const std::string plain = test::freshDir("no_subcell");
+  steadyRun().write(plain + "/run.h5");
+  runPost(plain, o);
+  h5::File p2(plain + "/post/post.h5", h5::Mode::Read);
+  EXPECT_FALSE(h5::exists(p2.id(), "collisions/by_mean_concentration/kt_rate_subcell"));
+}
+
 TEST(RunPost, SteadyRunGivesExactCollisionAndTemperatureNumbers) {
   const std::string dir = test::freshDir("steady");
   steadyRun().write(dir + "/run.h5");
