@@ -203,9 +203,15 @@ void DemPhase::buildCells() {
   // Cells at least one interaction range wide: every interacting pair is in the same or an
   // adjacent cell. Counting sort of particle indices by cell; no allocation after growth.
   const core::Grid& g = m_setup.grid;
-  if (m_setup.cohesion) {
-    const auto pair = agglomeration::PairGeometry::equalSpheres(m_max_diameter);
-    m_range_extra = m_setup.cohesion->maxSeparation(pair);
+  // Reach beyond touching: the cohesive law's x_max, or an adhesive neck (JKR) that survives
+  // to breakOverlap() < 0 (both grow with size: taken at the largest particle).
+  m_range_extra = 0.0;
+  if (m_setup.cohesion)
+    m_range_extra = m_setup.cohesion->maxSeparation(agglomeration::PairGeometry::equalSpheres(m_max_diameter));
+  if (m_max_diameter > 0.0) {
+    const double m = sphereMass(m_max_diameter, m_setup.reference_density);
+    const PairProperties big = particlePair(m, m, 0.5 * m_max_diameter, 0.5 * m_max_diameter);
+    m_range_extra = std::max(m_range_extra, -m_setup.contact->breakOverlap(big));
   }
   // Dilute systems: cells of about one particle each, so the stencil does not visit (many)
   // empty cells; dense systems: the interaction range.
@@ -331,7 +337,9 @@ void DemPhase::pairContact(std::uint32_t i, std::uint32_t j, double dt) {
   const bool was_touching = prev && prev->touching;
   const bool touching = overlap > 0.0 || (was_touching && overlap > m_setup.contact->breakOverlap(pair));
   const agglomeration::PairGeometry geom{r_i, r_j};
-  const bool bonded = m_setup.cohesion && -overlap <= m_setup.cohesion->maxSeparation(geom);
+  // Bonded: within the cohesive range, or held by an adhesive (JKR) contact.
+  const bool bonded = (m_setup.cohesion && -overlap <= m_setup.cohesion->maxSeparation(geom)) ||
+                      (touching && m_setup.contact->breakOverlap(pair) < 0.0);
   if (!touching && !bonded) return;
   const Vec3 n(dx / dist, dy / dist, 0.0);  // from i to j
   Contact c;
@@ -362,7 +370,7 @@ void DemPhase::pairContact(std::uint32_t i, std::uint32_t j, double dt) {
       ++m_counters.total_collisions;
     }
   }
-  if (bonded) {
+  if (bonded && m_setup.cohesion) {
     // Cohesion up to x_max, held at F(x_min) below x_min (CohesionForceLaw contract), attractive.
     const double x = std::max(-overlap, m_setup.cohesion->minSeparation(geom));
     f += m_setup.cohesion->force(x, geom) * n;

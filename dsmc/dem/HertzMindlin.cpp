@@ -1,5 +1,6 @@
 #include "dsmc/dem/HertzMindlin.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Config.hpp"
@@ -17,6 +18,8 @@ HertzMindlinParams HertzMindlinParams::fromYaml(const core::Node& c) {
   p.wall_friction = c.number("wall_friction", p.friction, core::Range::nonNegative(), "Coulomb mu at walls");
   p.exact_damping = c.choice("damping", {"exact", "seed002"}, "exact",
                              "exact: alpha solved for e; seed002: alpha = sqrt(5) beta (Eq. 14)") == "exact";
+  p.surface_energy = c.quantity("surface_energy", "J/m^2", 0.0, core::Range::nonNegative(),
+                                "JKR surface energy gamma (seed 002 Eqs. 8-9); 0 = Hertz");
   return p;
 }
 
@@ -86,12 +89,43 @@ HertzMindlin::HertzMindlin(const HertzMindlinParams& params) : m_p(params) {
 
 double HertzMindlin::normalForce(double overlap, double overlap_rate, const PairProperties& pair) const {
   const double k = 4.0 / 3.0 * m_e_eff * std::sqrt(pair.r_eff);  // Hertz, seed 002 Eq. (8) with gamma = 0
-  const double root4 = std::sqrt(std::sqrt(overlap));
-  return k * overlap * root4 * root4 + alpha(pair.partner) * std::sqrt(pair.m_eff * k) * root4 * overlap_rate;
+  const double compressed = std::max(overlap, 0.0);
+  const double root4 = std::sqrt(std::sqrt(compressed));
+  const double damping = alpha(pair.partner) * std::sqrt(pair.m_eff * k) * root4 * overlap_rate;
+  if (m_p.surface_energy <= 0.0) return k * compressed * root4 * root4 + damping;
+  // seed 002 Eq. (8): F = 4 E* a^3/(3 R*) - 4 sqrt(pi gamma E* a^3), a from Eq. (9).
+  const double a = contactRadius(overlap, pair);
+  const double a3 = a * a * a;
+  return 4.0 * m_e_eff * a3 / (3.0 * pair.r_eff) - 4.0 * std::sqrt(core::PI * m_p.surface_energy * m_e_eff * a3) +
+         damping;
+}
+
+double HertzMindlin::breakOverlap(const PairProperties& pair) const {
+  if (m_p.surface_energy <= 0.0) return 0.0;
+  const double a_c = std::cbrt(core::PI * m_p.surface_energy * pair.r_eff * pair.r_eff / (4.0 * m_e_eff));
+  return a_c * a_c / pair.r_eff - std::sqrt(4.0 * core::PI * m_p.surface_energy * a_c / m_e_eff);  // Eq. (9)
+}
+
+double HertzMindlin::contactRadius(double overlap, const PairProperties& pair) const {
+  // delta(a) = a^2/R* - sqrt(4 pi gamma a / E*) (Eq. 9) is increasing and convex for a > a_c,
+  // so Newton from a point above the root converges monotonically.
+  const double c = 4.0 * core::PI * m_p.surface_energy / m_e_eff;
+  const double r = pair.r_eff;
+  const double a_c = std::cbrt(core::PI * m_p.surface_energy * r * r / (4.0 * m_e_eff));
+  auto delta = [&](double a) { return a * a / r - std::sqrt(c * a); };
+  double a = 2.0 * a_c + std::sqrt(r * std::max(overlap, 0.0));
+  while (delta(a) < overlap) a *= 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double f = delta(a) - overlap;
+    const double step = f / (2.0 * a / r - 0.5 * std::sqrt(c / a));
+    a -= step;
+    if (std::abs(step) <= 1e-14 * a) break;
+  }
+  return std::max(a, a_c);
 }
 
 TangentialElement HertzMindlin::tangential(double overlap, const PairProperties& pair) const {
-  const double s_t = 8.0 * m_g_eff * std::sqrt(pair.r_eff * overlap);               // seed 002 Eq. (18)
+  const double s_t = 8.0 * m_g_eff * std::sqrt(pair.r_eff * std::max(overlap, 0.0));  // seed 002 Eq. (18)
   const double c_t = 2.0 * std::sqrt(5.0 / 6.0) * beta(pair.partner) * std::sqrt(s_t * pair.m_eff);  // Eq. (19)
   return {s_t, c_t};
 }

@@ -1,6 +1,8 @@
 #pragma once
 /// \file `hertz_mindlin`: Hertz normal force and Mindlin-Deresiewicz tangential spring with
-/// restitution damping (seed 002 Eqs. 12-19), Coulomb friction.
+/// restitution damping (seed 002 Eqs. 12-19), Coulomb friction, optional JKR adhesion
+/// (Eqs. 8-9: `surface_energy` > 0; the dashpot and the tangential spring then use the
+/// compressive part max(delta, 0)).
 ///
 /// Normal: F_n = K delta^{3/2} + alpha sqrt(m* K) delta^{1/4} d(delta)/dt, K = (4/3) E* sqrt(R*).
 /// The damped Hertz oscillator is scale-free, so e depends on alpha alone. Seed 002 Eq. (14)
@@ -25,8 +27,9 @@ struct HertzMindlinParams {
   double friction = 0.15;         ///< mu (seed 001 Table 1)
   double wall_friction = 0.15;    ///< mu at walls
   bool exact_damping = true;      ///< damping: exact | seed002
+  double surface_energy = 0.0;    ///< gamma of seed 002 Eqs. (8)-(9), J/m^2; 0 = no JKR adhesion
   /// Reads young_modulus (Pa), poisson_ratio, restitution, wall_restitution, friction,
-  /// wall_friction, damping (exact | seed002).
+  /// wall_friction, damping (exact | seed002), surface_energy (J/m^2).
   static HertzMindlinParams fromYaml(const core::Node& contact);
 };
 
@@ -46,6 +49,11 @@ class HertzMindlin final : public ContactLaw {
   double friction(Partner partner) const override;
   double contactDuration(double speed, const PairProperties& pair) const override;
   double rayleighTimeStep(double radius, double density) const override;
+  /// JKR: the neck breaks where d(delta)/da = 0 (fixed grips), a_c^3 = pi gamma R*^2/(4 E*),
+  /// at F = -(5/9) (3 pi gamma R*); 0 without adhesion.
+  double breakOverlap(const PairProperties& pair) const override;
+  /// JKR contact radius on the stable branch a >= a_c for overlap delta >= breakOverlap (Eq. 9), m.
+  double contactRadius(double overlap, const PairProperties& pair) const;
   std::string_view name() const override { return "hertz_mindlin"; }
   /// E* for particle-particle and particle-wall of the same material (seed 002 Eq. 12), Pa.
   double effectiveModulus() const { return m_e_eff; }
