@@ -7,3 +7,9 @@ riser_add_test(dem_tests
 # Data behind docs/figures/dem_*.png (scripts/dem_plots.py).
 add_executable(dem_verify run_verification.cpp)
 target_link_libraries(dem_verify PRIVATE riser_dem riser_warnings)
+# Long verification (labels "dem;long"), declared directly so both labels are set (see
+# tests/dsmc/CMakeLists.txt for why riser_add_test cannot pass a label list).
+add_executable(dem_long_tests test_long.cpp)
+target_link_libraries(dem_long_tests PRIVATE riser_dem GTest::gtest GTest::gtest_main riser_warnings)
+add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
+set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 480)
