@@ -110,3 +110,30 @@ TEST(Counting, OneCollisionPerNewContactAndAgglomeratesAreComponents) {
 
 }  // namespace
 }  // namespace riser::dem
+
+namespace riser::dem {
+namespace {
+
+TEST(OpenSides, FallingParticleLeavesThroughTheInletAndIsBalanced) {
+  // Walls left/right, inlet bottom, outlet top, gravity: a particle released at rest falls
+  // y0 in sqrt(2 y0 / g) and is removed; the balance records it.
+  DemPhaseSetup s = test::periodicSetup(40 * DIAMETER, test::linearLaw(0.9), 50.0);
+  s.sides = core::Boundaries{};  // all walls, then the riser's open ends
+  s.sides.bottom.kind = core::BoundaryKind::Inlet;
+  s.sides.top.kind = core::BoundaryKind::Outlet;
+  s.gravity = {0.0, -9.80665};
+  DemPhase dem(std::move(s));
+  const double y0 = 10 * DIAMETER;
+  dem.add({{.x = 20 * DIAMETER, .y = y0, .diameter = DIAMETER, .density = test::DENSITY}});
+  const double t_fall = std::sqrt(2.0 * y0 / 9.80665);
+  while (dem.parcels().size() > 0 && dem.time() < 2.0 * t_fall) dem.step(dem.timeStep());
+  EXPECT_EQ(dem.parcels().size(), 0u);
+  // Removed in the step the centre crosses y = 0: within one step of the free-fall time.
+  EXPECT_NEAR(dem.time(), t_fall, 1.01 * dem.timeStep());
+  EXPECT_EQ(dem.balance().exited_bottom, 1u);
+  EXPECT_EQ(dem.balance().expectedResident(), 0u);
+  EXPECT_NEAR(dem.balance().mass_out, test::particleMass(), 1e-12 * test::particleMass());
+}
+
+}  // namespace
+}  // namespace riser::dem
