@@ -21,7 +21,7 @@ inline double collisionFrequency(double phi, double theta) {
 }
 
 /// Frictionless linear contacts with t_c = t_free / 100 (t_free = 1/nu0), 30 steps per contact.
-inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_fraction) {
+inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_fraction, double steps = 30.0) {
   const double m_eff = 0.5 * RHO * core::PI * D * D * D / 6.0;
   const double t_c = contact_fraction / collisionFrequency(PHI, THETA0);
   LinearSpringDashpotParams p;
@@ -32,7 +32,7 @@ inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_
   DemPhaseSetup s;
   s.grid = core::Grid::uniform(4, 4, side, side, D);
   s.sides = core::Boundaries::periodicBox();
-  s.dem.steps_per_contact = 30.0;
+  s.dem.steps_per_contact = steps;
   s.contact = std::make_unique<LinearSpringDashpot>(p);
   s.reference_diameter = D;
   s.reference_density = RHO;
@@ -42,10 +42,11 @@ inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_
 /// n_side^2 particles on a jittered square lattice with Maxwellian in-plane velocities (zero
 /// mean), relaxed elastically for 5 collision times so the pair structure is that of the
 /// equilibrium disk gas, then handed to a box with restitution e.
-inline std::unique_ptr<DemPhase> makeBox(int n_side, double e, std::uint64_t seed, double contact_fraction = 0.01) {
+inline std::unique_ptr<DemPhase> makeBox(int n_side, double e, std::uint64_t seed, double contact_fraction = 0.01,
+                                         double steps = 30.0) {
   const int n = n_side * n_side;
   const double side = std::sqrt(n / numberDensity(PHI));
-  auto warm = emptyBox(side, 1.0, contact_fraction);
+  auto warm = emptyBox(side, 1.0, contact_fraction, steps);
   const double pitch = side / n_side, jitter = 0.5 * (pitch - D) * 0.9;
   std::vector<double> u(n), v(n);
   double mu = 0.0, mv = 0.0;
@@ -64,7 +65,7 @@ inline std::unique_ptr<DemPhase> makeBox(int n_side, double e, std::uint64_t see
   const double t_warm = 5.0 / collisionFrequency(PHI, THETA0);
   while (warm->time() < t_warm) warm->step(warm->timeStep());
   if (e == 1.0) return warm;
-  auto dem = emptyBox(side, e, contact_fraction);
+  auto dem = emptyBox(side, e, contact_fraction, steps);
   const dsmc::Parcels& p = warm->parcels();
   for (std::size_t k = 0; k < p.size(); ++k)
     dem->add({{.x = p.x()[k], .y = p.y()[k], .u = p.u()[k], .v = p.v()[k], .diameter = D, .density = RHO}});
@@ -80,8 +81,8 @@ inline double inPlaneTemperature(const DemPhase& dem) {
 
 /// tau from the fit of sqrt(theta0/theta) - 1 = t/tau through the origin over t < 1.5 tau,
 /// divided by Haff's tau.
-inline double haffTauRatio(int n_side, double e, std::uint64_t seed, double contact_fraction) {
-  auto dem = makeBox(n_side, e, seed, contact_fraction);
+inline double haffTauRatio(int n_side, double e, std::uint64_t seed, double contact_fraction, double steps = 30.0) {
+  auto dem = makeBox(n_side, e, seed, contact_fraction, steps);
   const double theta0 = inPlaneTemperature(*dem);
   const double tau = 4.0 / ((1.0 - e * e) * collisionFrequency(PHI, theta0));
   const double t0 = dem->time();

@@ -1,6 +1,7 @@
 // dem_verify: writes the data behind docs/figures/dem_*.png (scripts/dem_plots.py).
 //   dem_verify restitution OUT.csv   measured vs input restitution, both laws, steps per contact
 //   dem_verify vcrit OUT.csv         critical sticking velocity from bisection vs seed 004 Eq. (2)
+//   dem_verify haff OUT.csv          Haff tau ratio vs contact softness and steps per contact
 
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "agglomeration/EnergyCriterion.hpp"
 #include "agglomeration/SquareForce.hpp"
+#include "cooling_box.hpp"
 #include "dem_test_util.hpp"
 
 using namespace riser;
@@ -59,7 +61,7 @@ bool sticks(double v0, double e, double f_max, double x_max, double steps) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: dem_verify restitution|vcrit OUT.csv\n");
+    std::fprintf(stderr, "usage: dem_verify restitution|vcrit|haff OUT.csv\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -87,6 +89,17 @@ int main(int argc, char** argv) {
         out << steps << ',' << e << ',' << v << ',' << 0.5 * (lo + hi) << '\n';
         std::printf("steps %g e %.2f vcrit_dem/eq2 = %.5f\n", steps, e, 0.5 * (lo + hi) / v);
       }
+  } else if (what == "haff") {
+    // Systematic Haff bias against time resolution and contact softness (N = 1024, e = 0.9).
+    out << "contact_fraction,steps_per_contact,seed,tau_ratio\n";
+    for (double cf : {0.01, 0.003})
+      for (double steps : {30.0, 100.0})
+        for (std::uint64_t seed : {11u, 12u}) {
+          const double r = test::haffTauRatio(32, 0.9, seed, cf, steps);
+          out << cf << ',' << steps << ',' << seed << ',' << r << std::endl;
+          std::printf("cf %g steps %g seed %llu tau ratio %.4f\n", cf, steps, static_cast<unsigned long long>(seed), r);
+          std::fflush(stdout);
+        }
   } else {
     std::fprintf(stderr, "unknown case %s\n", what.c_str());
     return 2;
