@@ -39,9 +39,10 @@ TEST(ElasticBox, CollisionFrequencyMatchesHardDiskTheory) {
 TEST(HomogeneousCooling, FollowsHaffLaw) {
   // e = 0.9, phi = 0.05, N = 1024, two independent initial states, t_c = t_free/100.
   // Expected deviations: soft contact (rate shift O(t_c nu) = 1%), 2D a2 = -0.012 changes the
-  // cooling rate by 3 a2/16 = -0.2%, and the replica scatter of the fitted tau, measured as
-  // 3.7% (s.d.) at N = 256 and so ~1.9% per run at N = 1024 (1/sqrt(N)), 1.3% for the mean
-  // of two. Tolerance 5% (the required bound; about 3 standard errors plus the bias).
+  // cooling rate by 3 a2/16 = -0.2%. The replica scatter of the fitted tau at N = 1024 is
+  // large: s.d. ~4% (dem_verify haff: 1.036, 0.988, 1.087, 1.020 over seeds and dt), so the
+  // mean of two has a ~3% standard error and the required 5% bound is a coarse check with
+  // fixed seeds (deterministic: 1.012). The tight check is HaffLong (4 x 4096, 3%).
   const double e = 0.9;
   double mean = 0.0;
   for (std::uint64_t seed : {11u, 12u}) {

@@ -12,8 +12,8 @@ namespace {
 TEST(HaffLong, FourReplicasOf4096) {
   // Replica s.d. of the fitted tau ~ 3.7% sqrt(256/4096) = 0.9%; mean of four: 0.5%. The
   // soft-contact (t_c = t_free/100) and a2 biases were estimated <= 1%; measured (2026-12-14)
-  // the four replicas give 1.018-1.026, a systematic +2.2% (slower cooling) that grows steeply
-  // with fewer steps per contact (docs/dem.md). Tolerance 3%, the bound we can defend.
+  // the four replicas give 1.018-1.026, a systematic +2.2% (slower cooling) whose cause is
+  // open (docs/dem.md). Tolerance 3%, the bound we can defend.
   double mean = 0.0;
   for (std::uint64_t seed : {21u, 22u, 23u, 24u}) {
     const double r = test::haffTauRatio(64, 0.9, seed, 0.01);
