@@ -2,6 +2,7 @@
 // key, the line and what is allowed.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -72,7 +73,12 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"cohesion.hamaker=1e-19 m"}, {"cohesion.hamaker", "expected J"}},
         Bad{{"run.sample_interval=1e-5"}, {"run.sample_interval"}},
         Bad{{"run.end_time=-1"}, {"run.end_time", "> 0"}},
-        Bad{{"particles.densty=1600"}, {"--set particles.densty", "did you mean 'density'"}}));
+        Bad{{"particles.densty=1600"}, {"--set particles.densty", "did you mean 'density'"}}),
+    [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
+      std::string name;
+      for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name + "_" + std::to_string(info.index);
+    });
 
 TEST(Case, ErrorsInTheFileCarryTheLine) {
   const fs::path p = fs::temp_directory_path() / "riser_bad_case.yaml";
