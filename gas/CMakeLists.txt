@@ -5,6 +5,7 @@ add_library(riser_gas
   EigenPressureSolver.cpp
   FftPressureSolver.cpp
   GasField.cpp
+  GasMomentum.cpp
   GasParams.cpp
   GasSolver.cpp
   PressureSolvers.cpp
