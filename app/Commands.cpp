@@ -75,7 +75,7 @@ nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, 
   j["agglomerating_collisions"] = t.agglomerating;
   j["agglomerating_fraction"] = t.collisions ? static_cast<double>(t.agglomerating) / t.collisions : 0.0;
   j["mean_solids_fraction"] = t.mean_solids_fraction;
-  for (const auto& [name, text] : d.lines()) j["derived"][name] = std::stod(text.substr(0, text.find(' ')));
+  for (const auto& line : d.lines()) j["derived"][line.name] = line.value;
   j["bond_number"] = d.bond_number;
   j["agglomerate_number"] = d.agglomerate_number;
   j["critical_velocity"] = d.critical_velocity_eq14;
@@ -118,7 +118,7 @@ int commandRun(const RunOptions& options) {
             "{} threads, end {:.4g} s",
             c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
             c.particles.time_step, c.substeps(), omp_get_max_threads(), c.run.end_time);
-  for (const auto& [name, text] : derived.lines()) log->info("  {} = {}", name, text);
+  for (const auto& line : derived.lines()) log->info("  {} = {}", line.name, line.text());
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -164,7 +164,7 @@ int commandConfig(const ConfigOptions& options) {
   std::printf("# Resolved configuration of %s (SI units; '# default' marks values not in the file)\n", c.source.c_str());
   std::fputs(c.config.resolvedYaml().c_str(), stdout);
   std::printf("\n# Derived quantities\nderived:\n");
-  for (const auto& [name, text] : Derived::of(c).lines()) std::printf("  %s: %s\n", name.c_str(), text.c_str());
+  for (const auto& line : Derived::of(c).lines()) std::printf("  %s: %s\n", line.name.c_str(), line.text().c_str());
   return EXIT_OK;
 }
 

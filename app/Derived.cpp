@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "agglomeration/CohesionForceLaw.hpp"
 #include "agglomeration/DimensionlessGroups.hpp"
@@ -83,11 +84,11 @@ Derived Derived::of(const Case& c) {
   return d;
 }
 
-std::vector<std::pair<std::string, std::string>> Derived::lines() const {
-  auto q = [](double v, const char* unit, const char* meaning) {
-    return fmt::format("{:.4g} {}  # {}", v, unit, meaning);
-  };
-  return {
+std::string DerivedLine::text() const { return fmt::format("{:.4g} {}  # {}", value, unit, meaning); }
+
+std::vector<DerivedLine> Derived::lines() const {
+  auto q = [](double v, const char* unit, const char* meaning) { return std::tuple{v, unit, meaning}; };
+  const std::vector<std::pair<const char*, std::tuple<double, const char*, const char*>>> rows = {
       {"inlet_real_particle_rate", q(real_rate, "1/s", "real particles entering per second")},
       {"inlet_parcel_rate", q(parcel_rate, "1/s", "parcels injected per second")},
       {"inlet_mass_flux", q(mass_flux, "kg/m^2/s", "G_s over width x depth (pseudo-3D slab)")},
@@ -114,6 +115,9 @@ std::vector<std::pair<std::string, std::string>> Derived::lines() const {
       {"gas_cfl", q(gas_cfl, "", "U dt_g / dy")},
       {"memory_estimate", q(memory_bytes / 1048576.0, "MiB", "parcels, fields and gas arrays")},
   };
+  std::vector<DerivedLine> out;
+  for (const auto& [name, row] : rows) out.push_back({name, std::get<0>(row), std::get<1>(row), std::get<2>(row)});
+  return out;
 }
 
 }  // namespace riser::app

@@ -10,6 +10,15 @@
 
 namespace riser::app {
 
+/// One derived quantity as printed: "name: value unit  # meaning".
+struct DerivedLine {
+  std::string name;
+  double value = 0.0;
+  std::string unit;
+  std::string meaning;
+  std::string text() const;  ///< "value unit  # meaning"
+};
+
 struct Derived {
   // Inlet (seed 000 Table 1 vs text: one of mass and number flux is given, the other derived).
   double inlet_area = 0.0;            ///< m^2, width x depth
@@ -45,8 +54,8 @@ struct Derived {
   double memory_bytes = 0.0;          ///< parcels, fields and gas solver
 
   static Derived of(const Case& c);
-  /// Lines "name: value unit  # meaning" for printing.
-  std::vector<std::pair<std::string, std::string>> lines() const;
+  /// Every quantity with its unit and meaning, for printing and for summary.json.
+  std::vector<DerivedLine> lines() const;
 };
 
 /// Terminal settling velocity of one particle in still gas with the given drag law: the

@@ -268,6 +268,22 @@ pid_t startCase(const fs::path& dir, const std::vector<std::string>& args) {
   ::_exit(127);
 }
 
+/// Starts case `c` and records it as running; resumes from its checkpoint when `restart`.
+pid_t launchCase(const SweepSpec& spec, const SweepCase& c, const std::string& riser, int threads, bool restart) {
+  const pid_t pid = startCase(spec.output / c.name, caseArguments(spec, c, riser, threads, restart));
+  updateCase(spec, c.name, {{"state", "running"}, {"started", nowIso()}, {"pid", pid}, {"restarted", restart}});
+  return pid;
+}
+
+/// Records how case `c` ended (raw waitpid status); returns its exit code.
+int recordCaseEnd(const SweepSpec& spec, const SweepCase& c, int status, std::chrono::steady_clock::time_point t0) {
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  updateCase(spec, c.name, {{"state", code == 0 ? "done" : "failed"}, {"exit_code", code}, {"finished", nowIso()},
+                            {"wall_time_s", wall}, {"error", code == 0 ? "" : lastErrorLine(spec.output / c.name)}});
+  return code;
+}
+
 bool caseCompleted(const fs::path& dir) { return fs::exists(dir / "run.h5") && fs::exists(dir / "summary.json"); }
 
 int defaultThreads(const SweepSpec& spec, int jobs) {
@@ -324,11 +340,8 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepCase& c = *todo[next++];
-      const fs::path dir = spec.output / c.name;
-      const bool restart = options.resume && fs::exists(dir / "checkpoint.h5");
-      const pid_t pid = startCase(dir, caseArguments(spec, c, options.riser, threads, restart));
-      updateCase(spec, c.name, {{"state", "running"}, {"started", nowIso()}, {"pid", pid}, {"restarted", restart}});
-      running[pid] = {&c, std::chrono::steady_clock::now()};
+      const bool restart = options.resume && fs::exists(spec.output / c.name / "checkpoint.h5");
+      running[launchCase(spec, c, options.riser, threads, restart)] = {&c, std::chrono::steady_clock::now()};
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
@@ -338,18 +351,7 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
     const auto [c, t0] = it->second;
     running.erase(it);
     ++finished;
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    json fields{{"exit_code", code}, {"finished", nowIso()}, {"wall_time_s", wall}};
-    if (code == 0) {
-      fields["state"] = "done";
-      fields["error"] = "";
-    } else {
-      ++failed;
-      fields["state"] = "failed";
-      fields["error"] = lastErrorLine(spec.output / c->name);
-    }
-    updateCase(spec, c->name, fields);
+    if (recordCaseEnd(spec, *c, status, t0) != 0) ++failed;
     progress();
   }
   writeSweepTable(spec);
@@ -369,15 +371,10 @@ int runSweepCase(const SweepSpec& spec, std::size_t index, const std::string& ri
   if (readManifest(spec.output)["cases"][c.name]["state"] == "done" && caseCompleted(dir)) return 0;
   const bool restart = fs::exists(dir / "checkpoint.h5");
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = startCase(dir, caseArguments(spec, c, riser, threads > 0 ? threads : defaultThreads(spec, 1), restart));
-  updateCase(spec, c.name, {{"state", "running"}, {"started", nowIso()}, {"pid", pid}, {"restarted", restart}});
+  const pid_t pid = launchCase(spec, c, riser, threads > 0 ? threads : defaultThreads(spec, 1), restart);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  updateCase(spec, c.name, {{"state", code == 0 ? "done" : "failed"}, {"exit_code", code}, {"finished", nowIso()},
-                            {"wall_time_s", wall}, {"error", code == 0 ? "" : lastErrorLine(dir)}});
-  return code;
+  return recordCaseEnd(spec, c, status, t0);
 }
 
 namespace {
