@@ -67,11 +67,16 @@ void sortOnly(benchmark::State& state) {
 }
 BENCHMARK(sortOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void coolingBox(benchmark::State& state) {
-  auto cfg = core::Config::fromString(
+/// The cooling box of the issue: 1e5 parcels, solids fraction 0.05, e = 0.9.
+core::Config coolingBoxConfig() {
+  return core::Config::fromString(
       "particles: {restitution: 0.9, drag: {model: none}}\n"
       "collision: {scheme: ntc, subcells: [2, 2]}\n"
       "box: {parcels: 100000, solids_fraction: 0.05, cells: [10, 10], collision_time_fraction: 0.05}\n");
+}
+
+void coolingBox(benchmark::State& state) {
+  auto cfg = coolingBoxConfig();
   agglomeration::InelasticRebound rule(0.9);
   dsmc::PeriodicBox box(cfg.root(), rule);
   for (auto _ : state) box.step();
@@ -82,10 +87,7 @@ BENCHMARK(coolingBox)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The collision kernel alone on the cooling box (sorted once; velocities keep cooling).
 void coolingBoxCollideOnly(benchmark::State& state) {
-  auto cfg = core::Config::fromString(
-      "particles: {restitution: 0.9, drag: {model: none}}\n"
-      "collision: {scheme: ntc, subcells: [2, 2]}\n"
-      "box: {parcels: 100000, solids_fraction: 0.05, cells: [10, 10], collision_time_fraction: 0.05}\n");
+  auto cfg = coolingBoxConfig();
   agglomeration::InelasticRebound rule(0.9);
   dsmc::PeriodicBox box(cfg.root(), rule);
   auto& phase = box.phase();
