@@ -17,6 +17,9 @@ TrackingParams TrackingParams::fromYaml(const core::Node& agglomeration_section)
                                  "D_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.8)");
   p.fractal_prefactor = s.number("fractal_prefactor", p.fractal_prefactor, core::Range::positive(),
                                  "k_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.3)");
+  p.break_separation = s.number("break_separation", p.break_separation, core::Range::nonNegative(),
+                                "a bond breaks when its parcels are farther apart than this many collision "
+                                "sub-cell diagonals (0: never)");
   return p;
 }
 
@@ -208,6 +211,24 @@ double AgglomerateTracker::meanAgglomerateSize() const {
 }  // namespace riser::agglomeration
 
 namespace riser::agglomeration {
+
+void AgglomerateTracker::agglomerates(std::vector<ParcelId>& ids, std::vector<std::size_t>& offsets) const {
+  if (m_stale) rebuild();
+  m_scratch.clear();
+  for (Slot s = 0; s < m_parent.size(); ++s) {
+    if (!m_live[s]) continue;
+    const Slot r = findRoot(s);
+    if (m_size[r] > 1) m_scratch.emplace_back(m_min_id[r], m_id[s]);
+  }
+  std::sort(m_scratch.begin(), m_scratch.end());
+  ids.clear();
+  offsets.clear();
+  for (std::size_t k = 0; k < m_scratch.size(); ++k) {
+    if (k == 0 || m_scratch[k].first != m_scratch[k - 1].first) offsets.push_back(ids.size());
+    ids.push_back(m_scratch[k].second);
+  }
+  offsets.push_back(ids.size());
+}
 
 std::vector<std::pair<ParcelId, ParcelId>> AgglomerateTracker::bonds() const {
   std::vector<std::pair<ParcelId, ParcelId>> out;

@@ -8,10 +8,15 @@
 ///     an agglomerate is parcels moving with a common velocity, and a rebound gives the
 ///     parcel a velocity of its own, i.e. it has separated from its partners.
 ///  3. A parcel that leaves the domain (removeParcel) takes its bonds with it.
+///  4. A bond breaks when its two parcels are farther apart than `break_separation` collision
+///     sub-cell diagonals (breakBondsIf, called by dsmc/ once per gas step): DSMC pairs only
+///     parcels of one sub-cell, so parcels that have drifted further apart no longer stand
+///     for particles in contact.
 /// Membership is the connected components of the bond graph. Adding a bond unites two
 /// components in place; breaking bonds only marks the union-find stale, and the next query
 /// rebuilds it from the bond lists in O(B alpha(N)).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -34,8 +39,9 @@ struct TrackingParams {
   bool move_as_one_body = false;     ///< bonded parcels move as one body (used by dsmc/)
   double fractal_dimension = 1.8;    ///< D_f (DLCA, Sorensen 2001)
   double fractal_prefactor = 1.3;    ///< k_f (DLCA, Sorensen 2001)
-  /// Reads `tracking: {enabled, move_as_one_body, fractal_dimension, fractal_prefactor}`
-  /// from the agglomeration section.
+  double break_separation = 1.0;     ///< rule 4, in sub-cell diagonals (0: never)
+  /// Reads `tracking: {enabled, move_as_one_body, fractal_dimension, fractal_prefactor,
+  /// break_separation}` from the agglomeration section.
   static TrackingParams fromYaml(const core::Node& agglomeration_section);
 };
 
@@ -83,6 +89,13 @@ class AgglomerateTracker {
   std::size_t agglomerateCount() const;
   std::size_t parcelCount() const { return m_index.size(); }
   std::size_t bondCount() const { return m_bond_count; }
+  /// Members of every agglomerate (A >= 2) in CSR form: agglomerate a is
+  /// ids[offsets[a] .. offsets[a+1]), members ascending, agglomerates by smallest id, so the
+  /// order is independent of the history of the bond graph. Buffers are reused.
+  void agglomerates(std::vector<ParcelId>& ids, std::vector<std::size_t>& offsets) const;
+  /// Rule 4: breaks every bond (a, b) for which stretched(a, b) is true; returns how many.
+  template <class Stretched>
+  std::size_t breakBondsIf(Stretched&& stretched);
   /// Every bond once, as (smaller id, larger id), sorted (for checkpoints: bond() them again).
   std::vector<std::pair<ParcelId, ParcelId>> bonds() const;
 
@@ -108,6 +121,31 @@ class AgglomerateTracker {
   mutable std::vector<std::uint32_t> m_size;  ///< component size at roots
   mutable std::vector<ParcelId> m_min_id;     ///< smallest member id at roots
   mutable bool m_stale = false;
+  mutable std::vector<std::pair<ParcelId, ParcelId>> m_scratch;  ///< (root min id, id) for agglomerates()
 };
+
+template <class Stretched>
+std::size_t AgglomerateTracker::breakBondsIf(Stretched&& stretched) {
+  std::size_t broken = 0;
+  for (Slot s = 0; s < m_bonds.size(); ++s) {
+    if (!m_live[s]) continue;
+    auto& list = m_bonds[s];
+    for (std::size_t k = 0; k < list.size();) {
+      const Slot t = list[k];
+      if (s < t && stretched(m_id[s], m_id[t])) {
+        auto& other = m_bonds[t];
+        other.erase(std::find(other.begin(), other.end(), s));
+        list[k] = list.back();  // order of a bond list does not matter
+        list.pop_back();
+        --m_bond_count;
+        ++broken;
+        m_stale = true;
+      } else {
+        ++k;
+      }
+    }
+  }
+  return broken;
+}
 
 }  // namespace riser::agglomeration

@@ -38,9 +38,12 @@ Case Case::fromConfig(core::Config config, const std::string& source) {
   const agglomeration::ParticleMaterial material{c.particles.density, c.particles.diameter, c.particles.restitution};
   c.rule = agglomeration::makeCollisionRule(root.child("agglomeration"), c.cohesion, material);
   c.tracking = agglomeration::TrackingParams::fromYaml(root.child("agglomeration"));
-  if (c.tracking.move_as_one_body) {
-    root.child("agglomeration").child("tracking").fail("move_as_one_body",
-        "moving bonded parcels as one body is not implemented in the run loop yet (the model is agglomeration::fractalBody)");
+  if (c.tracking.move_as_one_body && !c.tracking.enabled) {
+    root.child("agglomeration").child("tracking").fail("move_as_one_body", "needs tracking.enabled: true (the bonds)");
+  }
+  if (c.tracking.move_as_one_body && c.coupling == "implicit") {
+    root.child("agglomeration").child("tracking").fail(
+        "move_as_one_body", "needs gas.coupling: explicit (the body's drag is deposited as an impulse)");
   }
   c.post = postproc::PostOptions::fromYaml(root.child("postproc"));
 

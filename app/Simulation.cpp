@@ -48,7 +48,7 @@ Simulation::Simulation(Case& c)
   m_sy.assign(cells, 0.0);
   if (c.tracking.enabled) {
     m_tracker = std::make_unique<agglomeration::AgglomerateTracker>();
-    m_particles.track(m_tracker.get());
+    m_particles.track(m_tracker.get(), c.tracking);
   }
   m_particles.placeInitial();
   // A parcel faster than this is a blow-up, not physics (risers run at a few m/s).

@@ -15,6 +15,7 @@ add_library(riser_dsmc
   NoCollisions.cpp
   CohesiveForce.cpp
   ParticlePhase.cpp
+  AgglomerateMotion.cpp
   PeriodicBox.cpp
   Verification.cpp
   drag/DragLaws.cpp

@@ -1,5 +1,6 @@
 #include "dsmc/ParticlePhase.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,9 +41,36 @@ ParticlePhase::ParticlePhase(ParticlePhaseSetup setup)
   m_exchange.resize(m_setup.grid.cells());
 }
 
-void ParticlePhase::track(agglomeration::AgglomerateTracker* tracker) {
+void ParticlePhase::track(agglomeration::AgglomerateTracker* tracker, const agglomeration::TrackingParams& params) {
   m_tracker = tracker;
   m_collisions.logEvents(tracker != nullptr);
+  const core::Grid& g = m_setup.grid;
+  const double sub_dx = g.dx / m_setup.collision.subcells_x, sub_dy = g.dy / m_setup.collision.subcells_y;
+  m_break_distance = tracker ? params.break_separation * std::hypot(sub_dx, sub_dy) : 0.0;
+  m_bodies.reset();
+  if (tracker && params.move_as_one_body) {
+    const Eigen::Vector2d period{m_setup.sides.periodicX() ? g.width : 0.0, m_setup.sides.periodicY() ? g.height : 0.0};
+    m_bodies = std::make_unique<AgglomerateMotion>(params, m_setup.gravity, period);
+  }
+}
+
+void ParticlePhase::breakStretchedBonds() {
+  if (m_tracker == nullptr || m_break_distance <= 0.0 || m_tracker->bondCount() == 0) return;
+  const Parcels& parcels = m_parcels;
+  const auto id = parcels.id();
+  const auto x = parcels.x(), y = parcels.y();
+  m_index_of_id.resize(m_parcels.nextId());  // every tracked id is a live parcel: no fill needed
+  for (std::size_t k = 0; k < m_parcels.size(); ++k) m_index_of_id[id[k]] = static_cast<std::uint32_t>(k);
+  const core::Grid& g = m_setup.grid;
+  const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
+  const double limit2 = m_break_distance * m_break_distance;
+  m_tracker->breakBondsIf([&](agglomeration::ParcelId a, agglomeration::ParcelId b) {
+    const std::uint32_t i = m_index_of_id[static_cast<std::size_t>(a)], j = m_index_of_id[static_cast<std::size_t>(b)];
+    double dx = std::abs(x[i] - x[j]), dy = std::abs(y[i] - y[j]);
+    if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
+    if (py) dy = std::min(dy, g.height - dy);
+    return dx * dx + dy * dy > limit2;
+  });
 }
 
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
@@ -64,7 +92,9 @@ void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
     m_cohesive->compute(m_parcels, binning, m_extra_force);
     extra = m_extra_force;
   }
+  if (m_bodies) m_bodies->begin(m_parcels, *m_tracker);
   m_motion.advance(m_parcels, gas, dt, m_exchange, extra);
+  if (m_bodies) m_bodies->finish(m_parcels, gas, m_motion.drag(), dt, m_exchange, extra);
   m_boundaries.apply(m_parcels);
   if (m_tracker) {
     for (std::uint64_t id : m_boundaries.removedIds()) m_tracker->removeParcel(static_cast<agglomeration::ParcelId>(id));
@@ -78,6 +108,7 @@ void ParticlePhase::advance(const gas::GasFieldView& gas, double dt_gas) {
   const auto n = static_cast<long>(std::ceil(dt_gas / m_setup.particles.time_step * (1.0 - 1e-12)));
   const double dt = dt_gas / static_cast<double>(std::max(1L, n));
   for (long k = 0; k < std::max(1L, n); ++k) step(gas, dt);
+  breakStretchedBonds();
 }
 
 void ParticlePhase::porosity(std::span<double> eps_g) const { computePorosity(m_parcels, m_setup.grid, eps_g); }

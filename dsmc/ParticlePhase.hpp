@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "agglomeration/AgglomerateTracker.hpp"
+#include "dsmc/AgglomerateMotion.hpp"
 #include "agglomeration/CohesionForceLaw.hpp"
 #include "agglomeration/CollisionRule.hpp"
 #include "core/Boundaries.hpp"
@@ -58,8 +59,10 @@ class ParticlePhase {
 
   /// Feeds every collision and every parcel leaving the domain to `tracker` (nullptr: off).
   /// Events are applied serially in cell order after each DSMC step, so the bond graph does
-  /// not depend on the thread count. `tracker` must outlive the phase.
-  void track(agglomeration::AgglomerateTracker* tracker);
+  /// not depend on the thread count. `tracker` must outlive the phase. With `params`, bonds
+  /// also break by separation (rule 4, once per gas step) and, if params.move_as_one_body,
+  /// agglomerates move as one body (AgglomerateMotion.hpp; explicit coupling only).
+  void track(agglomeration::AgglomerateTracker* tracker, const agglomeration::TrackingParams& params = {});
 
   /// Places `particles.initial` (call once before the first step).
   void placeInitial();
@@ -112,6 +115,12 @@ class ParticlePhase {
   std::vector<double> m_extra_force;
   std::uint64_t m_step = 0;
   agglomeration::AgglomerateTracker* m_tracker = nullptr;
+  double m_break_distance = 0.0;               ///< rule 4 separation, m (0: never)
+  std::unique_ptr<AgglomerateMotion> m_bodies; ///< move_as_one_body
+  std::vector<std::uint32_t> m_index_of_id;    ///< scratch for rule 4
+
+  /// Rule 4 of the tracker: breaks bonds longer than m_break_distance.
+  void breakStretchedBonds();
 };
 
 }  // namespace riser::dsmc

@@ -2,6 +2,7 @@
 // search over random bond/break/remove sequences; the fractal body model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -154,3 +155,49 @@ TEST(FractalBody, GyrationDiameterScaling) {
   EXPECT_TRUE(q.move_as_one_body);
   EXPECT_DOUBLE_EQ(q.fractal_dimension, 2.5);
 }
+
+namespace {
+
+TEST(AgglomerateTracker, AgglomeratesListsMembersInCanonicalOrder) {
+  AgglomerateTracker t;
+  // Components {9, 4, 7} and {2, 5}; 3 is single. Bonds made in a scrambled order.
+  t.bond(7, 9);
+  t.bond(5, 2);
+  t.addParcel(3);
+  t.bond(4, 9);
+  std::vector<ParcelId> ids;
+  std::vector<std::size_t> offsets;
+  t.agglomerates(ids, offsets);
+  EXPECT_EQ(ids, (std::vector<ParcelId>{2, 5, 4, 7, 9}));  // by smallest member: {2,5} then {4,7,9}
+  EXPECT_EQ(offsets, (std::vector<std::size_t>{0, 2, 5}));
+  AgglomerateTracker empty;
+  empty.addParcel(1);
+  empty.agglomerates(ids, offsets);
+  EXPECT_TRUE(ids.empty());
+  EXPECT_EQ(offsets, (std::vector<std::size_t>{0}));
+}
+
+TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
+  AgglomerateTracker t;
+  // Chain 1-2-3-4: breaking the middle bond leaves {1,2} and {3,4}.
+  t.bond(1, 2);
+  t.bond(2, 3);
+  t.bond(3, 4);
+  const std::size_t broken = t.breakBondsIf([](ParcelId a, ParcelId b) { return a == 2 && b == 3; });
+  EXPECT_EQ(broken, 1u);
+  EXPECT_EQ(t.bondCount(), 2u);
+  EXPECT_EQ(t.agglomerateId(1), t.agglomerateId(2));
+  EXPECT_EQ(t.agglomerateId(3), t.agglomerateId(4));
+  EXPECT_NE(t.agglomerateId(2), t.agglomerateId(3));
+  EXPECT_EQ(t.agglomerateSize(4), 2u);
+  // Every bond is offered once, as (smaller, larger).
+  std::vector<std::pair<ParcelId, ParcelId>> seen;
+  t.breakBondsIf([&](ParcelId a, ParcelId b) {
+    seen.emplace_back(a, b);
+    return false;
+  });
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<std::pair<ParcelId, ParcelId>>{{1, 2}, {3, 4}}));
+}
+
+}  // namespace

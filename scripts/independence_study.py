@@ -1,0 +1,178 @@
+#!/usr/bin/env python3
+"""Time-step and sub-cell independence study of the coupled riser (issue #7).
+
+Every variant continues the *same* developed state (a checkpoint of the base input at
+t_dev) for a short window with one numerical parameter changed, so that the differences
+come from the parameter and not from the filling transient or a different random history.
+The headline statistics of each window are compared in a table and a figure.
+
+  scripts/independence_study.py [--input inputs/quickstart.yaml] [--develop 1.0]
+      [--window 0.02] [--out runs/independence] [-j 2]
+
+Writes OUT/independence.{csv,md,png}. Uses /usr/bin/python3 (h5py, matplotlib).
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# (label, overrides): particle time steps 1e-4 ... 1e-7 s at the default 2 x 2 sub-cells,
+# then the sub-cell count at the largest step.
+VARIANTS = [
+    ("dt_p=1e-4, 2x2", {"particles.time_step": "1e-4 s"}),
+    ("dt_p=1e-5, 2x2", {"particles.time_step": "1e-5 s"}),
+    ("dt_p=1e-6, 2x2", {"particles.time_step": "1e-6 s"}),
+    ("dt_p=1e-7, 2x2", {"particles.time_step": "1e-7 s"}),
+    ("dt_p=1e-4, 1x1", {"particles.time_step": "1e-4 s", "collision.subcells": "[1, 1]"}),
+    ("dt_p=1e-4, 4x4", {"particles.time_step": "1e-4 s", "collision.subcells": "[4, 4]"}),
+]
+
+
+def run(cmd, log):
+    with open(log, "w") as f:
+        subprocess.run(cmd, check=True, stdout=f, stderr=subprocess.STDOUT)
+
+
+def develop(args):
+    base = os.path.join(args.out, "developed")
+    if os.path.exists(os.path.join(base, "checkpoint.h5")):
+        return base
+    os.makedirs(args.out, exist_ok=True)
+    run([args.riser, "run", args.input, "--out", base, "--overwrite", "--no-post", "--threads", str(args.threads),
+         "--set", f"run.end_time={args.develop} s"], os.path.join(args.out, "developed.log"))
+    return base
+
+
+def variant(args, base, label, overrides):
+    name = label.replace(", ", "_").replace("=", "").replace(" ", "")
+    d = os.path.join(args.out, name)
+    if not os.path.exists(os.path.join(d, "post", "summary.json")):
+        shutil.rmtree(d, ignore_errors=True)
+        shutil.copytree(base, d)
+        t1 = args.develop + args.window
+        sample = max(args.window / 20, 1e-3)             # not below run.series_interval (1 ms)
+        cmd = [args.riser, "run", "--restart", d, "--no-post", "--threads", str(args.threads),
+               "--set", f"run.end_time={t1:.6g} s", "--set", f"run.sample_interval={sample:.6g} s"]
+        for k, v in overrides.items():
+            cmd += ["--set", f"{k}={v}"]
+        run(cmd, os.path.join(d, "restart.log"))
+        run([args.riser, "post", d, "--window", str(args.develop + 1e-9), str(t1), "--no-figures"],
+            os.path.join(d, "post.log"))
+    return label, d
+
+
+def window_stats(d, t0, t1):
+    """Headline statistics of one window from run.h5 and post/summary.json."""
+    with open(os.path.join(d, "post", "summary.json")) as f:
+        s = json.load(f)
+    with h5py.File(os.path.join(d, "run.h5"), "r") as h:
+        ts = h["time_series"]
+        t = ts["time"][:]
+        sel = (t > t0) & (t <= t1 + 1e-12)
+        col = ts["collisions"][:]
+        agg = ts["agglomerating_collisions"][:]
+        i0 = np.searchsorted(t, t0 + 1e-12) - 1
+        i1 = np.nonzero(sel)[0][-1]
+        n_col, n_agg = col[i1] - col[i0], agg[i1] - agg[i0]
+        f = h["fields"]
+        ft = f["time"][:]
+        fs = (ft > t0) & (ft <= t1 + 1e-12)
+        eps = f["solids_fraction"][fs].mean(axis=0)      # (ny, nx)
+        theta = f["granular_temperature_subcell"][fs].mean(axis=0)
+        vy = f["solids_velocity_y"][fs].mean(axis=0)
+    ny, nx = eps.shape
+    mid = slice(ny // 4, 3 * ny // 4)                    # away from inlet and outlet
+    wall = 0.5 * (eps[mid, 0].mean() + eps[mid, -1].mean())
+    centre = eps[mid, nx // 2 - 1:nx // 2 + 1].mean()
+    c = s["collisions"]
+    return {
+        "collisions": int(n_col),
+        "agglomerating_fraction": n_agg / n_col if n_col else math.nan,
+        "dsmc_rate": c["dsmc_rate_per_particle"],
+        "kt_rate_cell": c["kt_rate_per_particle"],
+        "kt_rate_subcell": c.get("kt_rate_per_particle_subcell", math.nan),
+        "mean_solids_fraction": s["profiles"]["mean_solids_fraction"],
+        "wall_over_centre": wall / centre,
+        "theta_subcell_mean": float(np.nanmean(theta[mid])),
+        "axial_velocity_wall": float(0.5 * (vy[mid, 0].mean() + vy[mid, -1].mean())),
+        "axial_velocity_centre": float(vy[mid, nx // 2 - 1:nx // 2 + 1].mean()),
+    }
+
+
+def write(args, rows):
+    keys = list(rows[0][1].keys())
+    with open(os.path.join(args.out, "independence.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["variant"] + keys)
+        for label, r in rows:
+            w.writerow([label] + [f"{r[k]:.5g}" for k in keys])
+    with open(os.path.join(args.out, "independence.md"), "w") as f:
+        f.write(f"Window {args.develop} - {args.develop + args.window} s of `{args.input}`, "
+                f"continued from one checkpoint.\n\n")
+        f.write("| variant | " + " | ".join(keys) + " |\n|" + "---|" * (len(keys) + 1) + "\n")
+        for label, r in rows:
+            f.write(f"| {label} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |\n")
+    figure(args, rows)
+
+
+def figure(args, rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    dts = [r for l, r in rows if l.endswith("2x2")]
+    dt = [1e-4, 1e-5, 1e-6, 1e-7][:len(dts)]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
+    for key, lab in [("dsmc_rate", "DSMC"), ("kt_rate_subcell", "kinetic theory, sub-cell θ")]:
+        ax[0].plot(dt, [r[key] for r in dts], "o-", label=lab)
+    ax[0].set(xscale="log", xlabel="particle time step [s]", ylabel="collisions per particle per s",
+              title="collision frequency (2x2 sub-cells)")
+    ax[0].legend()
+    ax[1].plot(dt, [r["agglomerating_fraction"] for r in dts], "o-", label="agglomerating fraction")
+    ax[1].plot(dt, [r["wall_over_centre"] for r in dts], "s-", label="ε_s wall / centre")
+    ax[1].set(xscale="log", xlabel="particle time step [s]", title="outcome and profile")
+    ax[1].legend()
+    sub = [(l, r) for l, r in rows if l.startswith("dt_p=1e-4")]
+    n = [{"1x1": 1, "2x2": 2, "4x4": 4}[l.split(", ")[1]] for l, _ in sub]
+    order = np.argsort(n)
+    ax[2].plot(np.array(n)[order], [sub[i][1]["dsmc_rate"] for i in order], "o-", label="DSMC")
+    ax[2].plot(np.array(n)[order], [sub[i][1]["kt_rate_subcell"] for i in order], "s--",
+               label="kinetic theory, sub-cell θ")
+    ax[2].set(xscale="log", yscale="log", xlabel="sub-cells per cell side", ylabel="collisions per particle per s",
+              title="sub-cell dependence (dt_p = 1e-4 s)")
+    ax[2].set_xticks([1, 2, 4], ["1", "2", "4"])
+    ax[2].legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "independence.png"), dpi=110)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--input", default=os.path.join(ROOT, "inputs", "quickstart.yaml"))
+    p.add_argument("--riser", default=os.path.join(ROOT, "build", "app", "riser"))
+    p.add_argument("--develop", type=float, default=1.0, help="time of the developed state [s]")
+    p.add_argument("--window", type=float, default=0.02, help="length of each variant's window [s]")
+    p.add_argument("--out", default=os.path.join(ROOT, "runs", "independence"))
+    p.add_argument("-j", type=int, default=2, help="variants run side by side")
+    p.add_argument("--threads", type=int, default=1)
+    args = p.parse_args()
+    base = develop(args)
+    with cf.ThreadPoolExecutor(args.j) as ex:
+        done = list(ex.map(lambda v: variant(args, base, *v), VARIANTS))
+    rows = [(label, window_stats(d, args.develop, args.develop + args.window)) for label, d in done]
+    write(args, rows)
+    print(open(os.path.join(args.out, "independence.md")).read())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
