@@ -2,6 +2,10 @@
 // parcel field in storage order, the step counters, the parcel balance and the collision
 // counters. Random numbers are counter-based (keyed by step), so nothing else is needed
 // for a restarted run to be bit-identical to an uninterrupted one (tested).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -117,6 +121,14 @@ core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
   m_particles.restore(static_cast<std::uint64_t>(attr(root, "particle_steps")), b, c);
   m_gas_steps = static_cast<std::uint64_t>(attr(root, "gas_steps"));
   m_time = h5::numberAttribute(root, ".", "time");
+  // The clock counts gas steps (t = steps dt, no drift), so the gas step cannot change.
+  const double dt = m_case.gas.time_step;
+  if (std::abs(static_cast<double>(m_gas_steps) * dt - m_time) > 1e-9 * std::max(m_time, dt)) {
+    m_case.config.root().child("gas").fail(
+        "time_step", fmt::format("a restart must keep the gas time step: the checkpoint reached t = {:.9g} s in {} "
+                                 "steps of {:.6g} s, the configuration now says {:.6g} s",
+                                 m_time, m_gas_steps, m_time / static_cast<double>(m_gas_steps), dt));
+  }
   m_parcel_steps = h5::numberAttribute(root, ".", "parcel_steps");
   m_solids_fraction_samples = h5::readArray(root, "solids_fraction_samples").data;
   if (m_tracker && h5::exists(root, "bonds/a")) {

@@ -2,8 +2,12 @@
 # 50 mm x 1000 mm riser at 46 cm/s superficial gas velocity, 40 x 150 cells, DSMC
 # collisions with the Iwadate-Horio agglomeration rule, 10 s from an empty riser,
 # statistics over the last 6 s. Every value is Table 1's unless a comment says otherwise.
-# Cost: with Table 1's particle step of 1e-7 s this is 1e8 particle steps of ~3e5 parcels;
-# see README ("Performance") before running it in full. `riser config` prints the estimate.
+# Time steps: 1e-4 s for gas and particles instead of Table 1's 1e-5 s and 1e-7 s. The
+# independence study (docs/validation.md, scripts/independence_study.py) found the collision
+# frequency, the agglomerating fraction and the profiles unchanged within their statistical
+# error from 1e-7 to 1e-4 s (the drag step is exact for dt >> tau_p = 6 us), which makes
+# the 10 s run 1e5 steps of ~3e5 parcels instead of 1e8. Table 1's steps: --set
+# gas.time_step=1e-5s --set particles.time_step=1e-7s. `riser config` prints the cost.
 
 run:
   end_time: 10 s              # sec. 2.4: 10.0 s of real time
@@ -11,6 +15,7 @@ run:
   series_interval: 1 ms
   sample_interval: 5 ms       # 200 Hz frames: agglomerates of 16-27 Hz (sec. 3.1) are resolved
   parcel_snapshot_interval: 0.1 s
+  checkpoint_interval: 0.5 s  # a stopped run continues with riser run --restart
 
 geometry:
   width: 50 mm                # Table 1: diameter of riser 50 mm (2D: the width)
@@ -29,7 +34,7 @@ gas:
   model: kfix
   density: 1.2 kg/m^3         # Table 1
   viscosity: 1.5e-5 Pa s      # Table 1
-  time_step: 1e-5 s           # Table 1: CFD time step
+  time_step: 1e-4 s           # Table 1: 1e-5 s (see the header)
   subgrid: {model: deardorff, c_t: 0.1}   # sec. 2.1: C_t = 0.1
   initial: {from_inlet: false}            # sec. 2.4: gas and particles initially at rest
 
@@ -39,7 +44,7 @@ particles:
   restitution: 0.6            # Table 1: particle restitution coefficient
   wall_restitution: 0.6       # Table 1: particle-wall restitution coefficient
   real_per_parcel: 100        # Table 1: number of real particles per simulated particle
-  time_step: 1e-7 s           # Table 1: particle dynamics time step
+  time_step: 1e-4 s           # Table 1: 1e-7 s (see the header)
   drag: {model: di_felice}    # Eqs. (7)-(10), with the pi/8 prefactor (docs/seed-errata.md #10)
   # Table 1 gives an inlet particle flux of 1e6 1/s, the text (sec. 3.1) 0.245 kg/m^2/s;
   # they disagree (docs/seed-errata.md #1). We take the mass flux; `riser config` prints

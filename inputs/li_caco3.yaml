@@ -11,6 +11,7 @@ run:
   series_interval: 1 ms
   sample_interval: 5 ms
   parcel_snapshot_interval: 0.1 s
+  checkpoint_interval: 0.5 s  # a stopped run continues with riser run --restart
 
 geometry:
   width: 75 mm                # sec. 3.2 text: 75 mm internal diameter
@@ -28,7 +29,7 @@ gas:
   model: kfix
   density: 1.2 kg/m^3
   viscosity: 1.5e-5 Pa s
-  time_step: 1e-5 s
+  time_step: 1e-4 s           # as base_case.yaml (independence study, docs/validation.md)
   subgrid: {model: deardorff, c_t: 0.1}
 
 particles:
@@ -37,7 +38,7 @@ particles:
   restitution: 0.5            # Table 2
   wall_restitution: 0.5       # Table 2
   real_per_parcel: 100        # Table 2
-  time_step: 1e-7 s           # as Table 1
+  time_step: 1e-4 s           # as base_case.yaml; tau_p = 1.7e-4 s here
   drag: {model: di_felice}
   inlet: {mass_flux: 1.229 kg/m^2/s, velocity: 1.89 m/s}   # Table 2 (its 1e6 1/s is inconsistent too)
 

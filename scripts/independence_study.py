@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Time-step and sub-cell independence study of the coupled riser (issue #7).
 
-Every variant continues the *same* developed state (a checkpoint of the base input at
-t_dev) for a short window with one numerical parameter changed, so that the differences
-come from the parameter and not from the filling transient or a different random history.
-The headline statistics of each window are compared in a table and a figure.
+Every particle-step and sub-cell variant continues the *same* developed state (a checkpoint
+of the base input at t_dev) for a short window with one numerical parameter changed, so that
+the differences come from the parameter and not from the filling transient or a different
+random history. The gas step cannot change on a restart (the clock counts gas steps), so
+the gas-step pair are two runs from the start, compared over a longer window
+[t_dev - 0.4 s, t_dev + window]. The headline statistics are compared in a table and a figure.
 
   scripts/independence_study.py [--input inputs/quickstart.yaml] [--develop 1.0]
       [--window 0.02] [--out runs/independence] [-j 2]
@@ -35,7 +37,22 @@ VARIANTS = [
     ("dt_p=1e-7, 2x2", {"particles.time_step": "1e-7 s"}),
     ("dt_p=1e-4, 1x1", {"particles.time_step": "1e-4 s", "collision.subcells": "[1, 1]"}),
     ("dt_p=1e-4, 4x4", {"particles.time_step": "1e-4 s", "collision.subcells": "[4, 4]"}),
+    # From the start (fresh): gas and particle steps together, 1e-5, 1e-4 and 5e-4 s.
+    ("fresh: dt_g=dt_p=1e-5", {"gas.time_step": "1e-5 s", "particles.time_step": "1e-5 s"}),
+    ("fresh: dt_g=dt_p=1e-4", {"gas.time_step": "1e-4 s", "particles.time_step": "1e-4 s"}),
+    ("fresh: dt_g=dt_p=5e-4", {"gas.time_step": "5e-4 s", "particles.time_step": "5e-4 s",
+                               "run.series_interval": "5e-4 s"}),
 ]
+FRESH_LEAD = 0.4  # s before t_dev that the fresh runs' window starts
+
+
+def is_fresh(label):
+    return label.startswith("fresh")
+
+
+def window_of(args, label):
+    t1 = args.develop + args.window
+    return (args.develop - FRESH_LEAD if is_fresh(label) else args.develop), t1
 
 
 def run(cmd, log):
@@ -54,19 +71,22 @@ def develop(args):
 
 
 def variant(args, base, label, overrides):
-    name = label.replace(", ", "_").replace("=", "").replace(" ", "")
+    name = label.replace(": ", "_").replace(", ", "_").replace("=", "").replace(" ", "")
     d = os.path.join(args.out, name)
     if not os.path.exists(os.path.join(d, "post", "summary.json")):
         shutil.rmtree(d, ignore_errors=True)
-        shutil.copytree(base, d)
-        t1 = args.develop + args.window
-        sample = max(args.window / 20, 1e-3)             # not below run.series_interval (1 ms)
-        cmd = [args.riser, "run", "--restart", d, "--no-post", "--threads", str(args.threads),
-               "--set", f"run.end_time={t1:.6g} s", "--set", f"run.sample_interval={sample:.6g} s"]
+        t0, t1 = window_of(args, label)
+        sample = 5e-3 if is_fresh(label) else 1e-3   # restarts: 20 frames per window
+        timing = ["--set", f"run.end_time={t1:.6g} s", "--set", f"run.sample_interval={sample:.6g} s"]
+        if is_fresh(label):
+            cmd = [args.riser, "run", args.input, "--out", d, "--no-post", "--threads", str(args.threads)] + timing
+        else:
+            shutil.copytree(base, d)
+            cmd = [args.riser, "run", "--restart", d, "--no-post", "--threads", str(args.threads)] + timing
         for k, v in overrides.items():
             cmd += ["--set", f"{k}={v}"]
-        run(cmd, os.path.join(d, "restart.log"))
-        run([args.riser, "post", d, "--window", str(args.develop + 1e-9), str(t1), "--no-figures"],
+        run(cmd, d + ".log")
+        run([args.riser, "post", d, "--window", f"{t0 + 1e-9:.9g}", f"{t1:.9g}", "--no-figures"],
             os.path.join(d, "post.log"))
     return label, d
 
@@ -117,8 +137,9 @@ def write(args, rows):
         for label, r in rows:
             w.writerow([label] + [f"{r[k]:.5g}" for k in keys])
     with open(os.path.join(args.out, "independence.md"), "w") as f:
-        f.write(f"Window {args.develop} - {args.develop + args.window} s of `{args.input}`, "
-                f"continued from one checkpoint.\n\n")
+        f.write(f"Window {args.develop} - {args.develop + args.window} s of `{os.path.relpath(args.input, ROOT)}`, "
+                f"continued from one checkpoint at {args.develop} s; the fresh runs start from rest and are "
+                f"averaged over {args.develop - FRESH_LEAD:.2g} - {args.develop + args.window:.3g} s.\n\n")
         f.write("| variant | " + " | ".join(keys) + " |\n|" + "---|" * (len(keys) + 1) + "\n")
         for label, r in rows:
             f.write(f"| {label} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |\n")
@@ -168,7 +189,7 @@ def main():
     base = develop(args)
     with cf.ThreadPoolExecutor(args.j) as ex:
         done = list(ex.map(lambda v: variant(args, base, *v), VARIANTS))
-    rows = [(label, window_stats(d, args.develop, args.develop + args.window)) for label, d in done]
+    rows = [(label, window_stats(d, *window_of(args, label))) for label, d in done]
     write(args, rows)
     print(open(os.path.join(args.out, "independence.md")).read())
     return 0

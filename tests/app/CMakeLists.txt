@@ -6,6 +6,16 @@ riser_add_test(app_tests
 target_compile_definitions(app_tests PRIVATE RISER_BINARY="$<TARGET_FILE:riser>")
 add_dependencies(app_tests riser)
 
+# The reduced base case as a regression test (about a minute on 2 cores): labels app and long.
+add_executable(app_regression_tests RegressionTest.cpp)
+target_link_libraries(app_regression_tests PRIVATE riser_app GTest::gtest GTest::gtest_main
+                                                   riser_warnings)
+target_compile_definitions(app_regression_tests PRIVATE RISER_BINARY="$<TARGET_FILE:riser>"
+                                                         RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_regression_tests riser)
+add_test(NAME RiserRegression.ReducedBaseCase COMMAND app_regression_tests)
+set_tests_properties(RiserRegression.ReducedBaseCase PROPERTIES LABELS "app;long" TIMEOUT 1800)
+
 # Every input runs for a few gas steps (CONVENTIONS.md, pattern 14).
 file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 foreach(input ${input_files})

@@ -151,6 +151,18 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
   expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", "parcels");
 }
 
+TEST(Cli, RestartRejectsAChangedGasStepAndKeepsTheRun) {
+  const fs::path dir = fs::temp_directory_path() / "riser_restart_dt";
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms").status, 0);
+  const auto before = fs::file_size(dir / "run.h5");
+  // The clock counts gas steps, so a different gas step would misplace every later time.
+  const auto r = runRiser("run --restart " + dir.string() + " --no-post --set run.end_time=8ms --set gas.time_step=5e-5s");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("gas.time_step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("must keep the gas time step"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(dir / "run.h5"), before);  // the run is untouched
+}
+
 TEST(Cli, SigtermWritesACheckpointAndTheRunContinues) {
   const fs::path dir = fs::temp_directory_path() / "riser_sigterm";
   fs::remove_all(dir);
