@@ -153,12 +153,17 @@ def figure(args, rows):
     dts = [r for l, r in rows if l.endswith("2x2")]
     dt = [1e-4, 1e-5, 1e-6, 1e-7][:len(dts)]
     fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
-    for key, lab in [("dsmc_rate", "DSMC"), ("kt_rate_subcell", "kinetic theory, sub-cell θ")]:
-        ax[0].plot(dt, [r[key] for r in dts], "o-", label=lab)
+    # Error bars: Poisson on the collision count, binomial on the agglomerating fraction.
+    ax[0].errorbar(dt, [r["dsmc_rate"] for r in dts], [r["dsmc_rate"] / math.sqrt(r["collisions"]) for r in dts],
+                   fmt="o-", capsize=3, label="DSMC (±1σ Poisson)")
+    ax[0].plot(dt, [r["kt_rate_subcell"] for r in dts], "s--", label="kinetic theory, sub-cell θ")
+    ax[0].set_ylim(0, None)
     ax[0].set(xscale="log", xlabel="particle time step [s]", ylabel="collisions per particle per s",
               title="collision frequency (2x2 sub-cells)")
     ax[0].legend()
-    ax[1].plot(dt, [r["agglomerating_fraction"] for r in dts], "o-", label="agglomerating fraction")
+    ax[1].errorbar(dt, [r["agglomerating_fraction"] for r in dts],
+                   [math.sqrt(r["agglomerating_fraction"] * (1 - r["agglomerating_fraction"]) / r["collisions"])
+                    for r in dts], fmt="o-", capsize=3, label="agglomerating fraction (±1σ)")
     ax[1].plot(dt, [r["wall_over_centre"] for r in dts], "s-", label="ε_s wall / centre")
     ax[1].set(xscale="log", xlabel="particle time step [s]", title="outcome and profile")
     ax[1].legend()
