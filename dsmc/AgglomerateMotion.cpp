@@ -1,6 +1,8 @@
 #include "dsmc/AgglomerateMotion.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/Constants.hpp"
 
@@ -33,6 +35,8 @@ void AgglomerateMotion::begin(const Parcels& parcels, const agglomeration::Agglo
   for (std::size_t k = 0; k < parcels.size(); ++k) m_index_of_id[id[k]] = static_cast<std::uint32_t>(k);
   for (const agglomeration::ParcelId pid : m_ids) {
     const std::uint32_t k = m_index_of_id[static_cast<std::size_t>(pid)];
+    if (k >= parcels.size() || id[k] != static_cast<std::uint64_t>(pid))  // cheap guard: ids must be live
+      throw std::logic_error("AgglomerateMotion: tracked parcel " + std::to_string(pid) + " is not in the domain");
     m_members.push_back({k, parcels.cellOf(k), parcels.x()[k], parcels.y()[k], parcels.u()[k], parcels.v()[k],
                          parcels.w()[k]});
   }
