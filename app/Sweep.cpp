@@ -515,6 +515,9 @@ void writeSlurmScript(const SweepSpec& spec, const fs::path& script, const std::
       spec.file.string(), script.string(), spec.cases.size() - 1, std::max(1, spec.threads_per_case),
       spec.output.string(), riser, commonArguments(spec));
   fs::create_directories(fs::absolute(script).parent_path());
+  // Slurm opens --output before the task runs, so the directory must exist at submission
+  // (found by the localhost Slurm test: tasks died with "Could not open stdout file").
+  fs::create_directories(spec.output);
   core::writeFileAtomically(script, text);
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
 }

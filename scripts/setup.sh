@@ -11,6 +11,7 @@ PACKAGES=(
   libeigen3-dev libfftw3-dev libhdf5-dev libgsl-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev librandom123-dev nlohmann-json3-dev
   python3 python3-numpy python3-matplotlib python3-h5py hdf5-tools
+  slurm-wlm munge   # the localhost Slurm test of riser sweep --emit-slurm
 )
 
 missing=()

@@ -16,6 +16,12 @@ add_dependencies(app_regression_tests riser)
 add_test(NAME RiserRegression.ReducedBaseCase COMMAND app_regression_tests)
 set_tests_properties(RiserRegression.ReducedBaseCase PROPERTIES LABELS "app;long" TIMEOUT 1800)
 
+# `riser sweep --emit-slurm` against a real Slurm on localhost (slurm-wlm + munge, root);
+# exit 77 = cannot run here, which CTest reports as skipped.
+add_test(NAME Sweep.SlurmJobArrayOnLocalhost
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_localhost_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}/tests/data/tiny_riser.yaml)
+set_tests_properties(Sweep.SlurmJobArrayOnLocalhost PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # Every input runs for a few gas steps (CONVENTIONS.md, pattern 14).
 file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 foreach(input ${input_files})
