@@ -3,14 +3,31 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/Commands.hpp"
 #include "core/Config.hpp"
 
+namespace {
+/// OpenMP threads that spin at barriers steal the cores of everything else running on the
+/// machine (other sweep cases, a build): measured 4x slower on a loaded 2-core machine, 80 %
+/// of the time in libgomp. libgomp reads OMP_WAIT_POLICY once, before main, so when the user
+/// has not chosen a policy the program re-executes itself with `passive` (threads sleep at
+/// barriers; about 2 % slower on an idle machine). Set OMP_WAIT_POLICY=active to opt out.
+void sleepAtBarriersUnlessChosen(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then run with the default
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  sleepAtBarriersUnlessChosen(argv);
   using namespace riser::app;
   CLI::App cli{"riser-dsmc: Euler–Lagrange DSMC simulation of cohesive micro-particles in a riser"};
   cli.set_version_flag("--version", std::string("riser-dsmc ") + RISER_VERSION);
