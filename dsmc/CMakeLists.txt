@@ -25,6 +25,12 @@ add_library(riser_dsmc
   drag/NoDrag.cpp
 )
 target_include_directories(riser_dsmc PUBLIC ${PROJECT_SOURCE_DIR})
+# The per-parcel loops (drag, gas sampling, exponential step) vectorise only if sqrt need not
+# set errno and comparisons may be evaluated unconditionally (if-conversion of the selects).
+# Neither flag changes a computed value. -ffp-contract=off keeps a*b+c two roundings in the
+# AVX2 clones too (dsmc/FastMath.hpp), so every version and every lane, vector body or
+# scalar remainder, computes the same bits: results do not depend on the CPU or the thread.
+target_compile_options(riser_dsmc PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 target_link_libraries(riser_dsmc
   PUBLIC riser_core riser_gas riser_agglomeration Eigen3::Eigen OpenMP::OpenMP_CXX spdlog::spdlog
   PRIVATE riser_warnings)

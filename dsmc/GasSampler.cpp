@@ -64,4 +64,23 @@ void GasSampler::bind(const gas::GasFieldView& view) {
   }
 }
 
+GasCellStencil GasSampler::stencil(int i, int j) const {
+  GasCellStencil st;
+  const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t q = 0; q < 2; ++q) {
+      // x-face arrays: padded row uj + r (real row j - 1 + r), face ui + q.
+      st.u[r][q] = m_u[ui + q + m_u_stride * (uj + r)];
+      st.gx[r][q] = m_gx[ui + q + m_u_stride * (uj + r)];
+      // y-face arrays: face row uj + q, padded column ui + r (real column i - 1 + r).
+      st.v[q][r] = m_v[ui + r + m_v_stride * (uj + q)];
+      st.gy[q][r] = m_gy[ui + r + m_v_stride * (uj + q)];
+    }
+  st.i0 = i;
+  st.j0 = j;
+  st.inv_dx = m_inv_dx;
+  st.inv_dy = m_inv_dy;
+  return st;
+}
+
 }  // namespace riser::dsmc

@@ -14,6 +14,7 @@ void Parcels::reserve(std::size_t n) {
   m_perm.reserve(n);
   m_bin_scratch.reserve(n);
   m_scratch.reserve(n);
+  m_scratch_y.reserve(n);
   m_id_scratch.reserve(n);
 }
 
@@ -76,14 +77,13 @@ void Parcels::clear() {
 
 template <class T>
 void Parcels::gather(std::vector<T>& field, std::vector<T>& scratch) {
+  // Called inside the parallel region of sortByBin: each thread copies its static share.
   const std::size_t n = field.size();
-  scratch.resize(n);  // within capacity after warm-up: no allocation
   const std::uint32_t* perm = m_perm.data();
   const T* src = field.data();
   T* dst = scratch.data();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
   for (std::size_t k = 0; k < n; ++k) dst[k] = src[perm[k]];
-  field.swap(scratch);
 }
 
 void Parcels::sortByBin(const Binning& binning) {
@@ -93,20 +93,27 @@ void Parcels::sortByBin(const Binning& binning) {
   const int n_threads = omp_get_max_threads();
   m_bin_start.resize(n_bins + 1);
   m_thread_offsets.resize(static_cast<std::size_t>(n_threads) * n_bins);
+  m_chunk_sorted.assign(static_cast<std::size_t>(n_threads), 1);
   m_perm.resize(n);
 
-  // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks).
+  // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks, and
+  // whether the chunk's bins are already non-decreasing).
 #pragma omp parallel num_threads(n_threads)
   {
     const int t = omp_get_thread_num();
     const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
     std::size_t* count = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
     std::fill(count, count + n_bins, std::size_t{0});
+    std::uint32_t previous = 0;
+    bool in_order = true;
     for (std::size_t k = lo; k < hi; ++k) {
       const std::uint32_t b = binning.binOf(m_x[k], m_y[k]);
       m_bin[k] = b;
       ++count[b];
+      in_order = in_order && b >= previous;
+      previous = b;
     }
+    m_chunk_sorted[static_cast<std::size_t>(t)] = in_order ? 1 : 0;
   }
   // Exclusive prefix over (bin, thread): chunk t's parcels of bin b follow chunk t-1's,
   // which is exactly the serial stable order whatever the thread count.
@@ -121,18 +128,45 @@ void Parcels::sortByBin(const Binning& binning) {
     }
   }
   m_bin_start[n_bins] = running;
-  // Pass 2: scatter indices (reads bin; writes perm).
+  m_sorted = true;
+  // Already in bin order (every chunk, and across chunk joins): the stable sort is the
+  // identity, so nothing moves. Common when parcels cross sub-cells rarely within a step.
+  bool identity = std::all_of(m_chunk_sorted.begin(), m_chunk_sorted.end(), [](std::uint8_t f) { return f != 0; });
+  for (int t = 1; t < n_threads && identity; ++t) {
+    const std::size_t lo = n * t / n_threads;
+    if (lo > 0 && lo < n && m_bin[lo - 1] > m_bin[lo]) identity = false;
+  }
+  if (identity) return;
+  m_scratch.resize(n);  // within capacity after warm-up: no allocation
+  m_scratch_y.resize(n);
+  m_id_scratch.resize(n);
+  m_bin_scratch.resize(n);
+  // Pass 2: scatter indices (reads bin; writes perm), then every field gathered in the same
+  // parallel region (one fork instead of eleven), two double buffers so that two fields
+  // are in flight between barriers.
 #pragma omp parallel num_threads(n_threads)
   {
     const int t = omp_get_thread_num();
     const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
     std::size_t* offset = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
     for (std::size_t k = lo; k < hi; ++k) m_perm[offset[m_bin[k]]++] = static_cast<std::uint32_t>(k);
+#pragma omp barrier
+    gather(m_id, m_id_scratch);
+    gather(m_bin, m_bin_scratch);
+    std::vector<double>* fields[] = {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight};
+    for (std::size_t f = 0; f < 8; f += 2) {
+      gather(*fields[f], m_scratch);
+      gather(*fields[f + 1], m_scratch_y);
+#pragma omp barrier
+#pragma omp single
+      {
+        fields[f]->swap(m_scratch);
+        fields[f + 1]->swap(m_scratch_y);
+      }  // implied barrier: the swapped buffers are reused by the next pair
+    }
   }
-  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) gather(*f, m_scratch);
-  gather(m_id, m_id_scratch);
-  gather(m_bin, m_bin_scratch);
-  m_sorted = true;
+  m_id.swap(m_id_scratch);
+  m_bin.swap(m_bin_scratch);
 }
 
 }  // namespace riser::dsmc

@@ -13,15 +13,16 @@ namespace {
 
 using core::BoundaryKind;
 
-/// Wraps a coordinate into [0, length).
-double wrap(double s, double length) {
-  if (s < 0.0) s += length;
-  else if (s >= length) s -= length;
-  if (!(s >= 0.0 && s < length)) {
-    if (s == length) return 0.0;  // round-off of s + length
-    throw std::runtime_error("parcel crossed a periodic box more than once in one step: time step too large");
-  }
-  return s;
+/// Wraps a coordinate into [0, length); false if it crossed more than one period (it is
+/// then left as is: the caller throws, outside the parallel loop).
+bool wrap(double& s, double length) {
+  double w = s;
+  if (w < 0.0) w += length;
+  else if (w >= length) w -= length;
+  if (w == length) w = 0.0;  // round-off of s + length
+  if (!(w >= 0.0 && w < length)) return false;
+  s = w;
+  return true;
 }
 
 /// Seed 000 Eq. (17) on the normal component: velocity -e_w v_n, overshoot mirrored and scaled.
@@ -54,39 +55,52 @@ double ParticleBoundaries::parcelRate() const {
 
 void ParticleBoundaries::apply(Parcels& parcels) {
   const std::size_t n = parcels.size();
-  auto x = parcels.x(), y = parcels.y(), u = parcels.u(), v = parcels.v();
-  const auto d = parcels.diameter(), rho = parcels.density(), w = parcels.weight();
+  double* x = parcels.x().data();
+  double* y = parcels.y().data();
+  double* u = parcels.u().data();
+  double* v = parcels.v().data();
   const double e_w = m_particles.wall_restitution, width = m_grid.width, height = m_grid.height;
-  m_leaving.assign(n, 0);
+  const bool periodic_x = m_sides.periodicX(), periodic_y = m_sides.periodicY();
+  const BoundaryKind bottom = m_sides.bottom.kind, top = m_sides.top.kind;
+  m_leaving.resize(n);
+  std::uint8_t* leaving_flag = m_leaving.data();
   std::size_t leaving = 0;
+  bool crossed_twice = false;
+  // Each parcel on its own (parallel, static): wrap or rebound, or flag it as leaving.
+  // Only integer counts are reduced here, so the result does not depend on the threads.
+#pragma omp parallel for schedule(static) reduction(+ : leaving) reduction(|| : crossed_twice)
   for (std::size_t k = 0; k < n; ++k) {
-    if (m_sides.periodicX()) x[k] = wrap(x[k], width);
+    std::uint8_t flag = 0;
+    if (periodic_x) crossed_twice = !wrap(x[k], width) || crossed_twice;
     else if (x[k] < 0.0) rebound(x[k], u[k], 0.0, e_w);
     else if (x[k] > width) rebound(x[k], u[k], width, e_w);
-    if (m_sides.periodicY()) {
-      y[k] = wrap(y[k], height);
-      continue;
+    if (periodic_y) {
+      crossed_twice = !wrap(y[k], height) || crossed_twice;
+    } else if (y[k] < 0.0 || y[k] >= height) {
+      const bool below = y[k] < 0.0;
+      if ((below ? bottom : top) == BoundaryKind::Wall) {
+        rebound(y[k], v[k], below ? 0.0 : height, e_w);
+      } else {
+        flag = 1;  // inlet plane or outlet: the parcel leaves the domain
+        ++leaving;
+      }
     }
-    const bool below = y[k] < 0.0, above = y[k] >= height;
-    if (!below && !above) continue;
-    const auto kind = below ? m_sides.bottom.kind : m_sides.top.kind;
-    if (kind == BoundaryKind::Wall) {
-      rebound(y[k], v[k], below ? 0.0 : height, e_w);
-      continue;
-    }
-    m_leaving[k] = 1;  // inlet plane or outlet: the parcel leaves the domain
-    ++leaving;
-    ++(below ? m_balance.exited_bottom : m_balance.exited_top);
-    m_balance.mass_out += w[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
+    leaving_flag[k] = flag;
   }
+  if (crossed_twice)
+    throw std::runtime_error("parcel crossed a periodic box more than once in one step: time step too large");
   m_removed_ids.clear();
-  if (leaving > 0) {
-    const auto ids = parcels.id();
-    for (std::size_t k = 0; k < m_leaving.size(); ++k) {
-      if (m_leaving[k]) m_removed_ids.push_back(ids[k]);
-    }
-    parcels.removeFlagged(m_leaving);
+  if (leaving == 0) return;
+  // The leavers in index order (serial: the mass sum has one fixed order).
+  const auto ids = parcels.id();
+  const auto d = parcels.diameter(), rho = parcels.density(), w = parcels.weight();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!leaving_flag[k]) continue;
+    ++(y[k] < 0.0 ? m_balance.exited_bottom : m_balance.exited_top);
+    m_balance.mass_out += w[k] * rho[k] * core::PI * d[k] * d[k] * d[k] / 6.0;
+    m_removed_ids.push_back(ids[k]);
   }
+  parcels.removeFlagged(m_leaving);
 }
 
 void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step) {

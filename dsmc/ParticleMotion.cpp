@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
+
+#include <omp.h>
 
 #include "core/Constants.hpp"
+#include "dsmc/FastMath.hpp"
 
 namespace riser::dsmc {
 
@@ -32,25 +36,61 @@ Eigen::Vector2d DragExchange::totalPressure() const {
   return t;
 }
 
-// Series below z = 1e-3 avoid the cancellation in 1 - e^-z (relative error < 1e-12).
-double phi1(double z) { return z < 1e-3 ? 1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0 : -std::expm1(-z) / z; }
-double phi2(double z) {
-  return z < 1e-3 ? 0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0 : (z + std::expm1(-z)) / (z * z);
+namespace {
+
+/// phi1(z) and phi2(z) (see ParticleMotion.hpp), branch-free so the parcel loop vectorises.
+/// Below z = 1/2 their Taylor series to z^13 (truncation < 1e-16 relative), above it the
+/// closed forms with one fastExp: there 1 - e^-z >= 0.39 and z - 1 + e^-z >= 0.1, so the
+/// cancellation costs at most a factor 10 on e^-z's few-ulp error (< 1e-15 relative).
+inline void phiFunctions(double z, double& f1, double& f2) {
+  // Horner in -z of sum_k (-z)^k / (k + 1)! and sum_k (-z)^k / (k + 2)!, k = 0..13.
+  constexpr double INV_FACT[16] = {1.0,
+                                   1.0,
+                                   1.0 / 2.0,
+                                   1.0 / 6.0,
+                                   1.0 / 24.0,
+                                   1.0 / 120.0,
+                                   1.0 / 720.0,
+                                   1.0 / 5040.0,
+                                   1.0 / 40320.0,
+                                   1.0 / 362880.0,
+                                   1.0 / 3628800.0,
+                                   1.0 / 39916800.0,
+                                   1.0 / 479001600.0,
+                                   1.0 / 6227020800.0,
+                                   1.0 / 87178291200.0,
+                                   1.0 / 1307674368000.0};
+  const double mz = -z;
+  double s1 = INV_FACT[14], s2 = INV_FACT[15];
+  for (int k = 12; k >= 0; --k) {
+    s1 = s1 * mz + INV_FACT[k + 1];
+    s2 = s2 * mz + INV_FACT[k + 2];
+  }
+  const double zs = z < 0.5 ? 0.5 : z;  // the closed form's argument, kept away from 0
+  const double one_minus_e = 1.0 - fastExp(-zs), inv = 1.0 / zs;
+  const bool small = z < 0.5;
+  f1 = small ? s1 : one_minus_e * inv;
+  f2 = small ? s2 : (zs - one_minus_e) * inv * inv;
 }
 
-namespace {
-/// phi1 and phi2 from one expm1 (the hot loop's only transcendental besides the drag law).
-inline void phiFunctions(double z, double& f1, double& f2) {
-  if (z < 1e-3) {
-    f1 = 1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0;
-    f2 = 0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0;
-    return;
-  }
-  const double em = std::expm1(-z), inv = 1.0 / z;
-  f1 = -em * inv;
-  f2 = (z + em) * inv * inv;
-}
 }  // namespace
+
+// The hot loop's own evaluation, so that the tests of phi1/phi2 test what the step uses.
+double phi1(double z) {
+  double f1, f2;
+  phiFunctions(z, f1, f2);
+  return f1;
+}
+double phi2(double z) {
+  double f1, f2;
+  phiFunctions(z, f1, f2);
+  return f2;
+}
+
+void ParticleMotion::CellScratch::fit(std::size_t n) {
+  if (slip.size() >= n) return;  // grows to the most crowded cell, then never again
+  for (auto* f : {&ug_x, &ug_y, &grad_x, &grad_y, &slip, &drag, &c_jx, &c_jy, &c_du, &c_dv}) f->resize(n);
+}
 
 ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
     : m_drag(std::move(drag)), m_gravity(gravity) {}
@@ -59,68 +99,128 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
                              std::span<const double> extra_force) {
   if (!parcels.sorted()) throw std::logic_error("ParticleMotion::advance: parcels must be sorted by cell");
   m_sampler.bind(gas);
-  const GasSampler& sampler = m_sampler;
+  if (m_scratch.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    m_scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
   const std::size_t n_cells = gas.grid->cells();
-  double* x = parcels.x().data();
-  double* y = parcels.y().data();
-  double* u = parcels.u().data();
-  double* v = parcels.v().data();
-  double* w = parcels.w().data();
-  const double* d = parcels.diameter().data();
-  const double* rho = parcels.density().data();
-  const double* weight = parcels.weight().data();
-  const bool has_extra = !extra_force.empty();
+  const int nx = gas.grid->nx;
   // Reads gas (frozen) and each cell's parcels; writes those parcels and the cell's exchange.
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::size_t c = 0; c < n_cells; ++c) {
-    const std::size_t begin = parcels.cellStart(c), end = begin + parcels.cellCount(c);
-    DragInput in = makeDragInput(sampler.density(), sampler.viscosity(), 0.0, sampler.porosity(c), 0.0);
-    double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0, px = 0.0, py = 0.0;
-    for (std::size_t k = begin; k < end; ++k) {
-      const Eigen::Vector2d ug = sampler.velocityAt(x[k], y[k]);
-      const Eigen::Vector2d grad_p = sampler.pressureGradientAt(x[k], y[k]);
-      const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol;
-      const double su = ug.x() - u[k], sv = ug.y() - v[k], sw = -w[k];
-      in.diameter = d[k];
-      in.slip = std::sqrt(su * su + sv * sv + sw * sw);
-      const double drag = m_drag->coefficient(in);  // D frozen over the step
-      const double kk = drag / m, z = kk * dt;
+    const std::size_t begin = parcels.cellStart(c), n = parcels.cellCount(c);
+    if (n == 0) continue;
+    CellScratch& scratch = m_scratch[static_cast<std::size_t>(omp_get_thread_num())];
+    scratch.fit(n);
+    const int i = static_cast<int>(c % static_cast<std::size_t>(nx)), j = static_cast<int>(c / static_cast<std::size_t>(nx));
+    const CellTotals t = advanceCell(parcels, begin, n, m_sampler.stencil(i, j), m_sampler.porosity(c), dt,
+                                     extra_force, scratch);
+    exchange.impulse_x[c] += t.jx;
+    exchange.impulse_y[c] += t.jy;
+    exchange.coefficient[c] += t.dsum;
+    exchange.coefficient_u[c] += t.du;
+    exchange.coefficient_v[c] += t.dv;
+    exchange.pressure_x[c] += t.px;
+    exchange.pressure_y[c] += t.py;
+  }
+  exchange.time += dt;
+}
+
+RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels& parcels, std::size_t begin, std::size_t n,
+                                                       const GasCellStencil& gas, double porosity, double dt,
+                                                       std::span<const double> extra_force,
+                                                       CellScratch& scratch) const {
+  double* x = parcels.x().data() + begin;
+  double* y = parcels.y().data() + begin;
+  double* u = parcels.u().data() + begin;
+  double* v = parcels.v().data() + begin;
+  double* w = parcels.w().data() + begin;
+  const double* d = parcels.diameter().data() + begin;
+  const double* rho = parcels.density().data() + begin;
+  const double* weight = parcels.weight().data() + begin;
+  const double* extra = extra_force.empty() ? nullptr : extra_force.data() + 2 * begin;
+  const GasCellStencil st = gas;  // a local copy: its values stay in registers across the loop
+  double* ug_x = scratch.ug_x.data();
+  double* ug_y = scratch.ug_y.data();
+  double* grad_x = scratch.grad_x.data();
+  double* grad_y = scratch.grad_y.data();
+  double* slip = scratch.slip.data();
+  double* drag = scratch.drag.data();
+
+  // 1. Gas at each parcel and the slip speed (reads x, y, u, v, w; writes scratch).
+#pragma omp simd
+  for (std::size_t k = 0; k < n; ++k) {
+    st.sample(x[k], y[k], ug_x[k], ug_y[k], grad_x[k], grad_y[k]);
+    const double su = ug_x[k] - u[k], sv = ug_y[k] - v[k], sw = -w[k];
+    slip[k] = std::sqrt(su * su + sv * sv + sw * sw);
+  }
+  // 2. D of every parcel, frozen over the step: one call for the cell.
+  const double rho_g = m_sampler.density(), mu_g = m_sampler.viscosity();
+  DragBatch batch;
+  batch.gas_density = rho_g;
+  batch.gas_viscosity = mu_g;
+  batch.porosity = porosity;
+  batch.log_porosity = std::log(porosity);
+  batch.diameter = {d, n};
+  batch.slip = {slip, n};
+  m_drag->coefficients(batch, {drag, n});
+
+  // 3. Exact exponential step (reads scratch; writes the parcels and each parcel's share
+  // of the exchange, in place of the samples it no longer needs).
+  const double g_x = m_gravity.x(), g_y = m_gravity.y();
+  double* c_jx = scratch.c_jx.data();
+  double* c_jy = scratch.c_jy.data();
+  double* c_du = scratch.c_du.data();
+  double* c_dv = scratch.c_dv.data();
+  // One loop per case of F_v, so that neither has a branch (vectorisable).
+  const auto update = [&](auto has_extra) __attribute__((always_inline)) {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol, inv_m = 1.0 / m;
+      const double su = ug_x[k] - u[k], sv = ug_y[k] - v[k], sw = -w[k];
+      const double kk = drag[k] * inv_m, z = kk * dt;
       // Frozen non-drag acceleration: gravity, pressure gradient (seed 000 Eq. 6), F_v.
-      double ax = m_gravity.x() - vol * grad_p.x() / m, ay = m_gravity.y() - vol * grad_p.y() / m;
-      if (has_extra) {
-        ax += extra_force[2 * k] / m;
-        ay += extra_force[2 * k + 1] / m;
+      double ax = g_x - vol * grad_x[k] * inv_m, ay = g_y - vol * grad_y[k] * inv_m;
+      if constexpr (decltype(has_extra)::value) {
+        ax += extra[2 * k] * inv_m;
+        ay += extra[2 * k + 1] * inv_m;
       }
       double f1, f2;
       phiFunctions(z, f1, f2);
       const double p1 = dt * f1, p2 = dt * dt * f2;
       const double rx = kk * su + ax, ry = kk * sv + ay, rw = kk * sw;
       const double u0 = u[k], v0 = v[k];
+      const double u1 = u0 + rx * p1, v1 = v0 + ry * p1;
       x[k] += u0 * dt + rx * p2;
       y[k] += v0 * dt + ry * p2;
-      u[k] += rx * p1;
-      v[k] += ry * p1;
+      u[k] = u1;
+      v[k] = v1;
       w[k] += rw * p1;
       // Drag impulse over the step = m dv - m a dt (exact for the frozen model).
       const double wm = weight[k] * m;
-      jx += wm * ((u[k] - u0) - ax * dt);
-      jy += wm * ((v[k] - v0) - ay * dt);
-      px -= weight[k] * vol * grad_p.x() * dt;
-      py -= weight[k] * vol * grad_p.y() * dt;
-      const double wd = weight[k] * drag * dt;
-      dsum += wd;
-      du += wd * u0;
-      dv += wd * v0;
+      c_jx[k] = wm * ((u1 - u0) - ax * dt);
+      c_jy[k] = wm * ((v1 - v0) - ay * dt);
+      grad_x[k] = -weight[k] * vol * grad_x[k] * dt;  // now the pressure impulse
+      grad_y[k] = -weight[k] * vol * grad_y[k] * dt;
+      const double wd = weight[k] * drag[k] * dt;
+      drag[k] = wd;  // now W D dt
+      c_du[k] = wd * u0;
+      c_dv[k] = wd * v0;
     }
-    exchange.impulse_x[c] += jx;
-    exchange.impulse_y[c] += jy;
-    exchange.coefficient[c] += dsum;
-    exchange.coefficient_u[c] += du;
-    exchange.coefficient_v[c] += dv;
-    exchange.pressure_x[c] += px;
-    exchange.pressure_y[c] += py;
+  };
+  if (extra != nullptr) update(std::true_type{});
+  else update(std::false_type{});
+  // 4. The cell's sums in parcel order (serial: a vectorised reduction would sum in an
+  // order that depends on alignment, and so possibly on which thread ran the cell).
+  double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0, px = 0.0, py = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    jx += c_jx[k];
+    jy += c_jy[k];
+    px += grad_x[k];
+    py += grad_y[k];
+    dsum += drag[k];
+    du += c_du[k];
+    dv += c_dv[k];
   }
-  exchange.time += dt;
+  return {jx, jy, dsum, du, dv, px, py};
 }
 
 }  // namespace riser::dsmc

@@ -60,9 +60,26 @@ class ParticleMotion {
   Eigen::Vector2d gravity() const { return m_gravity; }
 
  private:
+  /// Per-thread work arrays for one cell's parcels (gas samples, slip, D, and each
+  /// parcel's share of the exchange before the cell's in-order sum).
+  struct CellScratch {
+    std::vector<double> ug_x, ug_y, grad_x, grad_y, slip, drag, c_jx, c_jy, c_du, c_dv;
+    void fit(std::size_t n);
+  };
+  /// What one cell gives the gas (DragExchange's fields for that cell).
+  struct CellTotals {
+    double jx, jy, dsum, du, dv, px, py;
+  };
+  /// Advances the n parcels from begin (one gas cell) in three vectorisable passes:
+  /// gas samples and slip, one batch drag call, the exponential update with the sums.
+  CellTotals advanceCell(Parcels& parcels, std::size_t begin, std::size_t n, const GasCellStencil& gas,
+                         double porosity, double dt, std::span<const double> extra_force,
+                         CellScratch& scratch) const;
+
   std::unique_ptr<DragLaw> m_drag;
   Eigen::Vector2d m_gravity;
   GasSampler m_sampler;  ///< the frozen gas of the current step
+  std::vector<CellScratch> m_scratch;  ///< one per OpenMP thread; grows, never shrinks
 };
 
 }  // namespace riser::dsmc

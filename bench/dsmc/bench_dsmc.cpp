@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <memory>
+#include <vector>
 
 #include "agglomeration/InelasticRebound.hpp"
 #include "core/Config.hpp"
@@ -40,6 +41,11 @@ struct BaseCase {
     for (std::size_t k = 0; k < n; ++k)
       phase->parcels().add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), 0.01 * rng.normal(),
                             0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
+    // The parcels' own porosity (eps_g ~ 0.9997), as a coupled run has: the drag law then
+    // pays its voidage power eps^(2 - delta) as it does in the riser.
+    std::vector<double> eps(grid.cells());
+    phase->porosity(eps);
+    gas->setPorosity(eps);
   }
 };
 

@@ -3,25 +3,86 @@
 #include <cmath>
 
 #include "core/Constants.hpp"
+#include "dsmc/FastMath.hpp"
 
 namespace riser::dsmc {
+namespace {
 
-double DiFelice::coefficient(const DragInput& in) const {
-  const double eps = in.porosity;
-  const double re = eps * in.reynolds();  // superficial Reynolds number
+/// What di_felice needs of the cell's porosity, computed once per cell.
+struct Voidage {
+  double log_eps;   ///< ln eps
+  double eps_low;   ///< eps^(1 - 3.7), the voidage power of the Re -> 0 limit
+  double eps_base;  ///< eps^(2 - 3.7), the voidage power at delta = 3.7
+  /// |0.65 ln eps| < 1e-3 (eps > 0.9985, the dilute riser): then eps^(2 - delta) =
+  /// eps_base exp(0.65 E ln eps), E = exp(-(1.5 - log10 Re)^2 / 2) <= 1, and the exp of an
+  /// argument below 1e-3 is its Taylor series to x^5 (truncation x^6/720 < 2e-21).
+  bool near_one;
+  explicit Voidage(double log_porosity)
+      : log_eps(log_porosity),
+        eps_low(fastExp((1.0 - 3.7) * log_porosity)),
+        eps_base(fastExp((2.0 - 3.7) * log_porosity)),
+        near_one(std::abs(0.65 * log_porosity) < 1e-3) {}
+};
+
+/// D of one particle. Branch-free (selects), so that the batch loop vectorises; scalar and
+/// batch calls share it and agree bit for bit. NearOne: the series form of the voidage
+/// power (see Voidage), one fastExp fewer per parcel.
+template <bool NearOne>
+inline double diFelice(double rho, double mu, double d, double eps, const Voidage& vo, double slip) {
+  const double log_eps = vo.log_eps, eps_low = vo.eps_low;
+  const double rho_d_slip = rho * d * slip;
+  const double re = eps * (rho_d_slip / mu);  // superficial Reynolds number
   // Re -> 0: c_d0 |U| -> 23.04 mu / (rho d eps) and delta -> 3.7, so D -> 0.96 (3 pi mu d)
-  // eps^(1 - 3.7); use that limit at zero slip, where Eq. (8) is 0 * infinity.
-  if (re < 1e-300) return 0.96 * stokesCoefficient(in) * std::exp((1.0 - 3.7) * in.log_porosity);
-  const double sqrt_cd = 0.63 + 4.8 / std::sqrt(re);                       // seed 000 Eq. (8)
+  // eps^(1 - 3.7); that limit is used at zero slip, where Eq. (8) is 0 * infinity.
+  const double stokes_limit = 0.96 * 3.0 * core::PI * mu * d * eps_low;
+  const double re_safe = re < 1e-300 ? 1e-300 : re;
+  const double sqrt_cd = 0.63 + 4.8 / std::sqrt(re_safe);                 // seed 000 Eq. (8)
   const double cd = sqrt_cd * sqrt_cd;
-  const double lg = 1.5 - std::log(re) * 0.43429448190325182;             // 1.5 - log10(Re)
-  const double delta = 3.7 - 0.65 * std::exp(-0.5 * lg * lg);              // seed 000 Eq. (10)
+  const double lg = 1.5 - fastLog(re_safe) * 0.43429448190325182;       // 1.5 - log10(Re)
+  const double dip = 0.65 * fastExp(-0.5 * lg * lg);
+  const double delta = 3.7 - dip;                                          // seed 000 Eq. (10)
   // seed 000 Eq. (7) with prefactor pi/8 (errata): F = (pi/8) cd rho d^2 |U| U eps^-delta,
   // U = eps (u_g - v)  =>  D = (pi/8) cd rho d^2 eps^2 |u_g - v| eps^-delta.
-  // eps^(2 - delta) as exp((2 - delta) ln eps): one exp/log instead of pow, exact at eps = 1.
-  const double voidage = in.log_porosity < 0.0 ? std::exp((2.0 - delta) * in.log_porosity) : 1.0;
-  return core::PI / 8.0 * cd * in.gas_density * in.diameter * in.diameter * in.slip * voidage;
+  // eps^(2 - delta) as exp((2 - delta) ln eps); exactly 1 at eps = 1 (ln eps = 0).
+  double voidage;
+  if constexpr (NearOne) {
+    const double x = dip * log_eps;  // 0.65 E ln eps, |x| < 1e-3
+    voidage = vo.eps_base * (1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0))))));
+  } else {
+    voidage = fastExp((2.0 - delta) * log_eps);
+  }
+  const double d_full = core::PI / 8.0 * cd * rho_d_slip * d * voidage;
+  return re < 1e-300 ? stokes_limit : d_full;
 }
+
+}  // namespace
+
+double DiFelice::coefficient(const DragInput& in) const {
+  const Voidage vo(in.log_porosity);
+  if (vo.near_one) return diFelice<true>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
+  return diFelice<false>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
+}
+
+namespace {
+
+/// The batch loop (a free function: GCC cannot multiversion a virtual one).
+RISER_SIMD_CLONES void diFeliceBatch(const DragBatch& b, std::span<double> out) {
+  const double rho = b.gas_density, mu = b.gas_viscosity, eps = b.porosity;
+  const double* __restrict d = b.diameter.data();
+  const double* __restrict slip = b.slip.data();
+  double* __restrict o = out.data();
+  const std::size_t n = out.size();
+  const Voidage vo(b.log_porosity);
+  if (vo.near_one) {
+    for (std::size_t k = 0; k < n; ++k) o[k] = diFelice<true>(rho, mu, d[k], eps, vo, slip[k]);
+  } else {
+    for (std::size_t k = 0; k < n; ++k) o[k] = diFelice<false>(rho, mu, d[k], eps, vo, slip[k]);
+  }
+}
+
+}  // namespace
+
+void DiFelice::coefficients(const DragBatch& b, std::span<double> out) const { diFeliceBatch(b, out); }
 
 std::unique_ptr<DragLaw> DiFelice::make(const core::Node&) { return std::make_unique<DiFelice>(); }
 

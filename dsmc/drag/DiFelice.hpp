@@ -16,6 +16,8 @@ namespace riser::dsmc {
 class DiFelice final : public DragLaw {
  public:
   double coefficient(const DragInput& in) const override;
+  /// Vectorised over the batch (dsmc/FastMath.hpp), same values as coefficient().
+  void coefficients(const DragBatch& batch, std::span<double> out) const override;
   std::string_view name() const override { return "di_felice"; }
   static std::unique_ptr<DragLaw> make(const core::Node& node);
 };

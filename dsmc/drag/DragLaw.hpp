@@ -7,7 +7,9 @@
 /// carries separately. Every law tends to Stokes, D -> 3 pi mu d, as Re -> 0 and
 /// eps_g -> 1 (within the law's own small-Re error; contract test in tests/dsmc).
 
+#include <cstddef>
 #include <memory>
+#include <span>
 #include <string_view>
 
 namespace riser::core {
@@ -34,12 +36,31 @@ struct DragInput {
   double reynolds() const { return gas_density * diameter * slip / gas_viscosity; }
 };
 
+/// The parcels of one gas cell, for a whole-cell evaluation: the gas state they share and
+/// each parcel's diameter and interstitial slip speed.
+struct DragBatch {
+  double gas_density = 0.0;    ///< rho_g, kg/m^3
+  double gas_viscosity = 0.0;  ///< mu_g, Pa s
+  double porosity = 1.0;       ///< eps_g of the cell
+  double log_porosity = 0.0;   ///< ln(eps_g)
+  std::span<const double> diameter;  ///< d per parcel, m
+  std::span<const double> slip;      ///< |u_g - v| per parcel, m/s
+
+  /// The DragInput of parcel k (what coefficient() sees).
+  DragInput at(std::size_t k) const;
+};
+
 /// One drag correlation.
 class DragLaw {
  public:
   virtual ~DragLaw() = default;
   /// D >= 0 in kg/s with F_d = D (u_g - v) on one real particle.
   virtual double coefficient(const DragInput& in) const = 0;
+  /// D of every parcel of a batch into out (out.size() == batch.slip.size()): one virtual
+  /// call per cell instead of one per parcel. The default calls coefficient(); a law
+  /// overrides it with a loop the compiler can vectorise, giving the same values as
+  /// coefficient() (contract test DragLaws.BatchMatchesScalar).
+  virtual void coefficients(const DragBatch& batch, std::span<double> out) const;
   /// Registered name (as in YAML).
   virtual std::string_view name() const = 0;
 };

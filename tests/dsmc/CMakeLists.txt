@@ -2,6 +2,7 @@
 # theory. Fast set under label dsmc; longer verification under labels "dsmc;long".
 riser_add_test(dsmc_tests
   SOURCES test_parcels.cpp test_drag.cpp test_motion.cpp test_collisions.cpp test_boundaries.cpp test_coupling.cpp
+          test_fastpaths.cpp
   LIBS riser_dsmc GSL::gsl
   LABELS dsmc TIMEOUT 300)
 riser_add_test(dsmc_verification_tests
