@@ -96,6 +96,30 @@ void Parcels::sortByBin(const Binning& binning) {
   m_chunk_sorted.assign(static_cast<std::size_t>(n_threads), 1);
   m_perm.resize(n);
 
+  // Binning::binOf without its integer divisions: with gi, gj the global sub-cell column
+  // and row (same floating-point expression and clamps), bin = tx[gi] + ty[gj], where
+  // tx = i S + si and ty = nx j S + sx sj (S sub-cells per cell), tabulated once per sort.
+  const core::Grid& grid = *binning.grid;
+  const int sx = binning.sx, sy = binning.sy, cols = grid.nx * sx, rows = grid.ny * sy;
+  const auto per_cell = static_cast<std::uint32_t>(binning.subcellsPerCell());
+  m_bin_tx.resize(static_cast<std::size_t>(cols));
+  m_bin_ty.resize(static_cast<std::size_t>(rows));
+  for (int gi = 0; gi < cols; ++gi)
+    m_bin_tx[static_cast<std::size_t>(gi)] = static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
+  for (int gj = 0; gj < rows; ++gj)
+    m_bin_ty[static_cast<std::size_t>(gj)] =
+        static_cast<std::uint32_t>(grid.nx) * static_cast<std::uint32_t>(gj / sy) * per_cell +
+        static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
+  const std::uint32_t* tx = m_bin_tx.data();
+  const std::uint32_t* ty = m_bin_ty.data();
+  const double dx = grid.dx, dy = grid.dy, fsx = sx, fsy = sy;
+  const auto binOf = [=](double x, double y) {
+    int gi = static_cast<int>(x / dx * fsx), gj = static_cast<int>(y / dy * fsy);  // as Binning::binOf
+    gi = gi < 0 ? 0 : (gi >= cols ? cols - 1 : gi);
+    gj = gj < 0 ? 0 : (gj >= rows ? rows - 1 : gj);
+    return tx[gi] + ty[gj];
+  };
+
   // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks, and
   // whether the chunk's bins are already non-decreasing).
 #pragma omp parallel num_threads(n_threads)
@@ -107,7 +131,7 @@ void Parcels::sortByBin(const Binning& binning) {
     std::uint32_t previous = 0;
     bool in_order = true;
     for (std::size_t k = lo; k < hi; ++k) {
-      const std::uint32_t b = binning.binOf(m_x[k], m_y[k]);
+      const std::uint32_t b = binOf(m_x[k], m_y[k]);
       m_bin[k] = b;
       ++count[b];
       in_order = in_order && b >= previous;

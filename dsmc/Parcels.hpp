@@ -119,6 +119,7 @@ class Parcels {
   std::vector<std::uint32_t> m_perm, m_bin_scratch;
   std::vector<std::size_t> m_bin_start, m_thread_offsets;
   std::vector<double> m_scratch, m_scratch_y;
+  std::vector<std::uint32_t> m_bin_tx, m_bin_ty;  ///< bin offsets per sub-cell column / row
   std::vector<std::uint8_t> m_chunk_sorted;  ///< per thread: its chunk was already in bin order
   std::vector<std::uint64_t> m_id_scratch;
   std::size_t m_subcells = 1;

@@ -39,11 +39,12 @@ Eigen::Vector2d DragExchange::totalPressure() const {
 namespace {
 
 /// phi1(z) and phi2(z) (see ParticleMotion.hpp), branch-free so the parcel loop vectorises.
-/// Below z = 1/2 their Taylor series to z^13 (truncation < 1e-16 relative), above it the
-/// closed forms with one fastExp: there 1 - e^-z >= 0.39 and z - 1 + e^-z >= 0.1, so the
-/// cancellation costs at most a factor 10 on e^-z's few-ulp error (< 1e-15 relative).
+/// phi1 = 1 - z phi2 exactly, so one series suffices: below z = 1/2 phi2's Taylor series to
+/// z^13 (truncation < 1e-16 relative), and phi1 from it without cancellation (z phi2 < 1/4).
+/// Above, the closed forms with one fastExp: there 1 - e^-z >= 0.39 and z - 1 + e^-z >= 0.1,
+/// so the cancellation costs at most a factor 10 on e^-z's few-ulp error (< 1e-15 relative).
 inline void phiFunctions(double z, double& f1, double& f2) {
-  // Horner in -z of sum_k (-z)^k / (k + 1)! and sum_k (-z)^k / (k + 2)!, k = 0..13.
+  // Horner in -z of sum_k (-z)^k / (k + 2)!, k = 0..13.
   constexpr double INV_FACT[16] = {1.0,
                                    1.0,
                                    1.0 / 2.0,
@@ -61,15 +62,12 @@ inline void phiFunctions(double z, double& f1, double& f2) {
                                    1.0 / 87178291200.0,
                                    1.0 / 1307674368000.0};
   const double mz = -z;
-  double s1 = INV_FACT[14], s2 = INV_FACT[15];
-  for (int k = 12; k >= 0; --k) {
-    s1 = s1 * mz + INV_FACT[k + 1];
-    s2 = s2 * mz + INV_FACT[k + 2];
-  }
+  double s2 = INV_FACT[15];
+  for (int k = 12; k >= 0; --k) s2 = s2 * mz + INV_FACT[k + 2];
   const double zs = z < 0.5 ? 0.5 : z;  // the closed form's argument, kept away from 0
   const double one_minus_e = 1.0 - fastExp(-zs), inv = 1.0 / zs;
   const bool small = z < 0.5;
-  f1 = small ? s1 : one_minus_e * inv;
+  f1 = small ? 1.0 - z * s2 : one_minus_e * inv;
   f2 = small ? s2 : (zs - one_minus_e) * inv * inv;
 }
 
