@@ -1,6 +1,7 @@
 // Particle-step throughput at the seed 000 base-case density (40 x 150 cells, ~50 parcels
 // per cell, 1 um, di_felice drag, NTC in 2 x 2 sub-cells, walls + periodic top/bottom so the
-// population stays fixed), and collisions resolved per second in a cooling box
+// population stays fixed; in quiescent gas, and as ntc_flowing with the gas rising at 1 m/s
+// so that the sort has parcels to move), and collisions resolved per second in a cooling box
 // (1e5 parcels, eps_s = 0.05, e = 0.9). Threads: set OMP_NUM_THREADS.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -27,7 +28,11 @@ struct BaseCase {
   std::unique_ptr<gas::QuiescentGas> gas;
   std::unique_ptr<dsmc::ParticlePhase> phase;
 
-  explicit BaseCase(const std::string& scheme) {
+  std::vector<double> gas_v;  ///< uniform upward gas velocity on the y-faces (riser-like)
+  gas::GasFieldView view;
+
+  /// gas_speed: uniform upward gas velocity, m/s; the parcels start at it.
+  explicit BaseCase(const std::string& scheme, double gas_speed = 0.0) {
     auto cfg = core::Config::fromString("particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme + "}\n");
     core::Boundaries sides = core::Boundaries::periodicBox();
     sides.left.kind = sides.right.kind = core::BoundaryKind::Wall;
@@ -40,18 +45,21 @@ struct BaseCase {
     // Granular temperature 1e-4 m^2/s^2 (cm/s fluctuations, as in seed 000 Fig. 9).
     for (std::size_t k = 0; k < n; ++k)
       phase->parcels().add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), 0.01 * rng.normal(),
-                            0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
+                            gas_speed + 0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
     // The parcels' own porosity (eps_g ~ 0.9997), as a coupled run has: the drag law then
     // pays its voidage power eps^(2 - delta) as it does in the riser.
     std::vector<double> eps(grid.cells());
     phase->porosity(eps);
     gas->setPorosity(eps);
+    view = gas->view();
+    gas_v.assign(static_cast<std::size_t>(grid.nx) * (grid.ny + 1), gas_speed);
+    view.v = gas_v;
   }
 };
 
-void particleStep(benchmark::State& state, const std::string& scheme) {
-  BaseCase base(scheme);
-  const auto view = base.gas->view();
+void particleStep(benchmark::State& state, const std::string& scheme, double gas_speed) {
+  BaseCase base(scheme, gas_speed);
+  const auto& view = base.view;
   for (int k = 0; k < 5; ++k) base.phase->step(view, 1e-7);  // warm-up: buffers reach size
   for (auto _ : state) base.phase->step(view, 1e-7);
   state.counters["parcel_steps_per_s"] =
@@ -59,8 +67,13 @@ void particleStep(benchmark::State& state, const std::string& scheme) {
                          benchmark::Counter::kIsRate);
   state.counters["threads"] = omp_get_max_threads();
 }
-BENCHMARK_CAPTURE(particleStep, ntc, std::string("ntc"))->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(particleStep, probability, std::string("probability"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, ntc, std::string("ntc"), 0.0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, probability, std::string("probability"), 0.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Gas rising at 1 m/s carrying the parcels (riser-like): ~0.1 um per step, so some parcels
+// change sub-cell every step and the sort must permute (no identity shortcut).
+BENCHMARK_CAPTURE(particleStep, ntc_flowing, std::string("ntc"), 1.0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void sortOnly(benchmark::State& state) {
   BaseCase base("ntc");
