@@ -6,9 +6,31 @@
 
 #include "agglomeration/CollisionRules.hpp"
 #include "dsmc/CollisionSchemes.hpp"
+#include "dsmc/dem/DemPhase.hpp"
 #include "dsmc/drag/DragLaws.hpp"
 
 namespace riser::app {
+namespace {
+
+std::string readCollisionModel(const core::Node& collision) {
+  return collision.choice("model", {"dsmc", "none", "dem"}, "dsmc",
+                          "particle-particle collisions: dsmc (sampled in sub-cells), none, or dem (resolved "
+                          "soft-sphere contacts, weight 1; docs/dem.md)");
+}
+
+/// collision.model dem: the contact law and DEM step from `collision:`, cohesion between
+/// particles when particles.cohesive_force is set (as F_v on the DSMC path).
+void readDem(Case& c, const core::Node& root) {
+  const agglomeration::CohesionForceLaw* cohesion = c.particles.cohesive_force ? c.cohesion.force_law.get() : nullptr;
+  c.dem = std::make_unique<dem::DemPhaseSetup>(dem::DemPhaseSetup::fromYaml(root, c.grid, c.boundaries, cohesion));
+  if (c.particles.initial.solids_fraction > 0.0) {
+    root.child("particles").child("initial").fail(
+        "solids_fraction", "collision.model dem starts empty and fills through the inlet (randomly placed resolved "
+                           "particles would overlap); set it to 0");
+  }
+}
+
+}  // namespace
 
 Case Case::load(const std::string& path, const std::vector<std::string>& overrides) {
   core::Config config = core::Config::fromFile(path);
@@ -34,7 +56,13 @@ Case Case::fromConfig(core::Config config, const std::string& source) {
   c.cohesion = agglomeration::CohesionParams::fromYaml(root.child("cohesion"));
   const core::Node collision = root.child("collision");
   c.collision = dsmc::CollisionParams::fromYaml(collision);
-  c.scheme = dsmc::makeCollisionScheme(collision);
+  c.collision_model = readCollisionModel(collision);
+  if (c.collision_model == "dem") {
+    readDem(c, root);
+  } else {
+    c.scheme = dsmc::makeCollisionScheme(collision);  // reads collision.model again (dsmc | none)
+    readCollisionModel(collision);                    // so the reference lists dem too
+  }
   const agglomeration::ParticleMaterial material{c.particles.density, c.particles.diameter, c.particles.restitution};
   c.rule = agglomeration::makeCollisionRule(root.child("agglomeration"), c.cohesion, material);
   c.tracking = agglomeration::TrackingParams::fromYaml(root.child("agglomeration"));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/Simulation.hpp"
+#include "dsmc/ParticlePhase.hpp"
 #include "core/Hdf5.hpp"
 
 namespace riser::app {
@@ -28,9 +29,20 @@ std::vector<std::uint64_t> readCounts(hid_t loc, const std::string& name) {
 
 std::int64_t attr(hid_t loc, const char* name) { return static_cast<std::int64_t>(h5::numberAttribute(loc, ".", name)); }
 
+/// Only the DSMC path has checkpoints (DEM would also need its contact list and springs).
+template <class Solver>
+auto& dsmcOf(Solver& particles) {
+  auto* phase = particles.dsmcPhase();
+  if (phase == nullptr)
+    throw std::runtime_error("checkpoints are not supported with collision.model: dem (docs/dem.md)");
+  return *phase;
+}
+
 }  // namespace
 
 void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint& written) const {
+  const dsmc::ParticlePhase& particles = dsmcOf(*m_particles);
+  const agglomeration::AgglomerateTracker* tracker = m_particles->tracker();
   const std::string tmp = path + ".tmp";
   {
     h5::File f(tmp, h5::Mode::Create);
@@ -38,21 +50,21 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
     h5::setAttribute(root, "checkpoint_version", CHECKPOINT_VERSION);
     h5::setAttribute(root, "time", m_time);
     h5::setAttribute(root, "gas_steps", static_cast<std::int64_t>(m_gas_steps));
-    h5::setAttribute(root, "particle_steps", static_cast<std::int64_t>(m_particles.stepIndex()));
+    h5::setAttribute(root, "particle_steps", static_cast<std::int64_t>(particles.stepIndex()));
     h5::setAttribute(root, "parcel_steps", m_parcel_steps);
     h5::setAttribute(root, "series_frames", static_cast<std::int64_t>(written.series));
     h5::setAttribute(root, "field_frames", static_cast<std::int64_t>(written.fields));
     h5::setAttribute(root, "parcel_frames", static_cast<std::int64_t>(written.parcels));
-    const auto& p = m_particles.parcels();
+    const auto& p = particles.parcels();
     h5::setAttribute(root, "next_id", static_cast<std::int64_t>(p.nextId()));
-    const auto& b = m_particles.balance();
+    const auto& b = particles.balance();
     for (auto [name, value] : {std::pair{"initial", b.initial}, {"injected", b.injected},
                                {"exited_top", b.exited_top}, {"exited_bottom", b.exited_bottom}}) {
       h5::setAttribute(root, std::string("balance_") + name, static_cast<std::int64_t>(value));
     }
     h5::setAttribute(root, "balance_mass_in", b.mass_in);
     h5::setAttribute(root, "balance_mass_out", b.mass_out);
-    const auto& c = m_particles.collisions().counters();
+    const auto& c = particles.collisions().counters();
     h5::setAttribute(root, "total_collisions", static_cast<std::int64_t>(c.total_collisions));
     h5::setAttribute(root, "total_agglomerating", static_cast<std::int64_t>(c.total_agglomerating));
     writeCounts(root, "counters/collisions", c.collisions);
@@ -66,9 +78,9 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
     }
     std::vector<std::int64_t> ids(p.id().begin(), p.id().end());
     h5::writeArray(root, "parcels/id", std::span<const std::int64_t>(ids), {ids.size()}, "1");
-    if (m_tracker) {
+    if (tracker) {
       std::vector<std::int64_t> a, b;
-      for (const auto& [i, j] : m_tracker->bonds()) {
+      for (const auto& [i, j] : tracker->bonds()) {
         a.push_back(i);
         b.push_back(j);
       }
@@ -87,10 +99,12 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
 }
 
 core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
+  dsmc::ParticlePhase& particles = dsmcOf(*m_particles);
+  agglomeration::AgglomerateTracker* tracker = m_particles->tracker();
   h5::File f(path, h5::Mode::Read);
   const hid_t root = f.id();
   if (attr(root, "checkpoint_version") != CHECKPOINT_VERSION) throw std::runtime_error(path + ": unknown checkpoint version");
-  dsmc::Parcels& p = m_particles.parcels();
+  dsmc::Parcels& p = particles.parcels();
   p.clear();
   const auto read = [&](const char* name) { return h5::readArray(root, std::string("parcels/") + name).data; };
   const auto x = read("x"), y = read("y"), u = read("u"), v = read("v"), w = read("w");
@@ -114,19 +128,19 @@ core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
   c.total_collisions = static_cast<std::uint64_t>(attr(root, "total_collisions"));
   c.total_agglomerating = static_cast<std::uint64_t>(attr(root, "total_agglomerating"));
   if (c.collisions.size() != m_grid.cells()) throw std::runtime_error(path + ": checkpoint of another grid");
-  m_particles.restore(static_cast<std::uint64_t>(attr(root, "particle_steps")), b, c);
+  particles.restore(static_cast<std::uint64_t>(attr(root, "particle_steps")), b, c);
   m_gas_steps = static_cast<std::uint64_t>(attr(root, "gas_steps"));
   m_time = h5::numberAttribute(root, ".", "time");
   m_parcel_steps = h5::numberAttribute(root, ".", "parcel_steps");
   m_solids_fraction_samples = h5::readArray(root, "solids_fraction_samples").data;
-  if (m_tracker && h5::exists(root, "bonds/a")) {
+  if (tracker && h5::exists(root, "bonds/a")) {
     const auto a = h5::readArray(root, "bonds/a").data, b = h5::readArray(root, "bonds/b").data;
     for (std::size_t k = 0; k < a.size(); ++k) {
-      m_tracker->bond(static_cast<agglomeration::ParcelId>(a[k]), static_cast<agglomeration::ParcelId>(b[k]));
+      tracker->bond(static_cast<agglomeration::ParcelId>(a[k]), static_cast<agglomeration::ParcelId>(b[k]));
     }
   }
   // Porosity from the restored parcels equals the gas's porosity at the checkpoint.
-  m_particles.porosity(m_porosity);
+  particles.porosity(m_porosity);
   if (gas::GasSolver* solver = m_gas->solver()) {
     // Porosity first: the boundary values and fluxes setState() derives depend on it.
     solver->setPorosity(m_porosity);

@@ -97,6 +97,12 @@ int commandRun(const RunOptions& options) {
     throw core::ConfigError(fmt::format("--restart {}: no checkpoint.h5 there", dir.string()));
   }
   Case c = Case::load(restart ? (dir / "config.yaml").string() : options.config, options.overrides);
+  // DEM keeps a contact list with tangential springs that checkpoints do not hold.
+  const bool checkpoints = c.collision_model != "dem";
+  if (restart && !checkpoints) {
+    throw core::ConfigError(fmt::format("--restart {}: runs with collision.model: dem have no checkpoints; "
+                                        "rerun from t = 0 (docs/dem.md)", dir.string()));
+  }
   const int threads = options.threads.value_or(c.run.threads);
   if (threads > 0) omp_set_num_threads(threads);
   const Derived derived = Derived::of(c);
@@ -126,7 +132,7 @@ int commandRun(const RunOptions& options) {
   RunTotals totals;
   std::string status = "completed";
   try {
-    totals = sim.run(*out, &progress, g_stop, (dir / "checkpoint.h5").string());
+    totals = sim.run(*out, &progress, g_stop, checkpoints ? (dir / "checkpoint.h5").string() : std::string());
   } catch (const BlowUp& e) {
     log->error("run stopped: {}", e.what());
     out->finish(core::RunStatus::Failed, e.what());
@@ -142,7 +148,7 @@ int commandRun(const RunOptions& options) {
             status, totals.simulated_time, totals.wall_time,
             totals.wall_time > 0 ? totals.parcel_steps / totals.wall_time : 0.0, totals.collisions, totals.agglomerating);
   if (status != "completed") {
-    log->info("checkpoint written; continue with: riser run --restart {}", dir.string());
+    if (checkpoints) log->info("checkpoint written; continue with: riser run --restart {}", dir.string());
     return EXIT_RUN_FAILED;
   }
   if (c.run.post && !options.no_post) {

@@ -16,58 +16,34 @@ long stepsIn(double interval, double dt) { return std::max(1L, std::lround(inter
 
 }  // namespace
 
-namespace {
-
-/// The particle phase of a case; takes the case's drag law and collision scheme.
-dsmc::ParticlePhaseSetup particleSetup(Case& c) {
-  dsmc::ParticlePhaseSetup s;
-  s.grid = c.grid;
-  s.sides = c.boundaries;
-  s.particles = c.particles;
-  s.collision = c.collision;
-  s.drag = std::move(c.drag);
-  s.scheme = std::move(c.scheme);
-  s.rule = c.rule.get();
-  s.cohesion = c.cohesion.force_law.get();
-  s.gravity = Eigen::Vector2d(0.0, -c.gas.gravity);
-  s.seed = c.run.seed;
-  return s;
-}
-
-}  // namespace
 
 Simulation::Simulation(Case& c)
     : m_case(c),
       m_grid(c.grid),
       m_gas(makeGasPhase(c.gas_model, c.grid, c.boundaries, c.gas)),
-      m_particles(particleSetup(c)) {
+      m_particles(makeParticleSolver(c)) {
   const std::size_t cells = m_grid.cells();
   m_porosity.assign(cells, 1.0);
   m_beta.assign(cells, 0.0);
   m_sx.assign(cells, 0.0);
   m_sy.assign(cells, 0.0);
-  if (c.tracking.enabled) {
-    m_tracker = std::make_unique<agglomeration::AgglomerateTracker>();
-    m_particles.track(m_tracker.get());
-  }
-  m_particles.placeInitial();
   // A parcel faster than this is a blow-up, not physics (risers run at a few m/s).
   m_max_speed = std::max(50.0, 50.0 * c.boundaries.bottom.gas_velocity);
-  m_particles.porosity(m_porosity);
+  m_particles->porosity(m_porosity);
   m_gas->setPorosity(m_porosity);
 }
 
 void Simulation::gasStep() {
   const double dt = m_case.gas.time_step;
-  const std::uint64_t steps_before = m_particles.stepIndex();
-  const double parcels_before = static_cast<double>(m_particles.parcels().size());
-  m_particles.advance(m_gas->view(), dt);
+  const std::uint64_t steps_before = m_particles->stepIndex();
+  const double parcels_before = static_cast<double>(m_particles->parcels().size());
+  m_particles->advance(m_gas->view(), dt);
   // Parcel-steps for the throughput figure: parcels at the start of the gas step times its sub-steps.
-  m_parcel_steps += parcels_before * static_cast<double>(m_particles.stepIndex() - steps_before);
-  m_particles.porosity(m_porosity);
+  m_parcel_steps += parcels_before * static_cast<double>(m_particles->stepIndex() - steps_before);
+  m_particles->porosity(m_porosity);
   m_gas->setPorosity(m_porosity);
   // seed 000 Eq. (3): the gas receives minus the drag the parcels received.
-  m_particles.interphaseCoupling(m_beta, m_sx, m_sy, m_case.coupling == "implicit");
+  m_particles->interphaseCoupling(m_beta, m_sx, m_sy, m_case.coupling == "implicit");
   m_gas->setInterphaseCoupling(m_beta, m_sx, m_sy);
   try {
     m_last_gas = m_gas->advance(dt);
@@ -79,7 +55,7 @@ void Simulation::gasStep() {
 }
 
 void Simulation::checkParcels() const {
-  const dsmc::Parcels& parcels = m_particles.parcels();
+  const dsmc::Parcels& parcels = m_particles->parcels();
   const auto u = parcels.u(), v = parcels.v(), w = parcels.w();
   for (std::size_t k = 0; k < parcels.size(); ++k) {
     const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
@@ -95,13 +71,12 @@ void Simulation::checkParcels() const {
 
 Simulation::AgglomerateStats Simulation::agglomerateStats() const {
   AgglomerateStats s;
-  const auto ids = m_particles.parcels().id();
-  if (ids.empty()) return s;
-  // Members per agglomerate (keyed by its smallest parcel id), over parcels in the domain.
+  const std::vector<std::int64_t> labels = m_particles->agglomerateLabels();
+  if (labels.empty()) return s;
+  // Members per agglomerate (keyed by its label), over parcels in the domain.
   std::unordered_map<std::int64_t, std::size_t> members;
   std::size_t singles = 0;
-  for (std::uint64_t id : ids) {
-    const std::int64_t a = m_tracker ? m_tracker->agglomerateId(static_cast<agglomeration::ParcelId>(id)) : -1;
+  for (std::int64_t a : labels) {
     if (a < 0) ++singles;
     else ++members[a];
   }
@@ -119,7 +94,7 @@ Simulation::AgglomerateStats Simulation::agglomerateStats() const {
       s.largest = std::max(s.largest, static_cast<double>(n));
     }
   }
-  const double total = static_cast<double>(ids.size());
+  const double total = static_cast<double>(labels.size());
   s.size_distribution.assign(histogram.size(), 0.0);
   for (std::size_t a = 1; a < histogram.size(); ++a) s.size_distribution[a] = a * histogram[a] / total;
   s.fraction = static_cast<double>(in_agglomerates) / total;
@@ -133,10 +108,10 @@ std::vector<double> Simulation::subcellTemperature() const {
   // sub-cell mean (3 components, unbiased), averaged over the cell's sub-cells weighted by
   // their parcels. Differs from the cell variance when the mean velocity varies across the
   // cell (docs/validation.md).
-  const dsmc::Binning binning = m_particles.collisions().binning();
+  const dsmc::Binning binning = m_particles->binning();
   const std::size_t bins = binning.bins(), per_cell = static_cast<std::size_t>(binning.subcellsPerCell());
   std::vector<double> n(bins, 0.0), sum(3 * bins, 0.0), sum2(3 * bins, 0.0);
-  const dsmc::Parcels& p = m_particles.parcels();
+  const dsmc::Parcels& p = m_particles->parcels();
   const std::span<const double> vel[3] = {p.u(), p.v(), p.w()};
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::size_t b = binning.binOf(p.x()[k], p.y()[k]);
@@ -181,17 +156,17 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
 }
 
 void Simulation::writeSeries(core::RunOutput& out) {
-  const auto& b = m_particles.balance();
-  const auto& c = m_particles.collisions().counters();
+  const auto& b = m_particles->balance();
+  const auto& c = m_particles->counters();
   const AgglomerateStats a = agglomerateStats();
-  out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles.parcels().size())},
+  out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles->parcels().size())},
                             {"injected", static_cast<double>(b.injected)},
                             {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
                             {"mass_in", b.mass_in},
                             {"mass_out", b.mass_out},
                             {"collisions", static_cast<double>(c.total_collisions)},
                             {"agglomerating_collisions", static_cast<double>(c.total_agglomerating)},
-                            {"kinetic_energy", m_particles.kineticEnergy()},
+                            {"kinetic_energy", m_particles->kineticEnergy()},
                             {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
                             {"gas_residual", m_last_gas.residual},
                             {"agglomerated_fraction", a.fraction},
@@ -209,7 +184,7 @@ void Simulation::writeFields(core::RunOutput& out) {
     mean[k].assign(cells, 0.0);
     var[k].assign(cells, 0.0);
   }
-  const dsmc::Parcels& parcels = m_particles.parcels();
+  const dsmc::Parcels& parcels = m_particles->parcels();
   const auto x = parcels.x(), y = parcels.y(), w = parcels.weight();
   const std::span<const double> vel[3] = {parcels.u(), parcels.v(), parcels.w()};
   for (std::size_t p = 0; p < parcels.size(); ++p) {
@@ -235,7 +210,7 @@ void Simulation::writeFields(core::RunOutput& out) {
   }
   const std::vector<double> theta_sub = subcellTemperature();
   m_gas->cellVelocity(gx, gy);
-  const auto& counters = m_particles.collisions().counters();
+  const auto& counters = m_particles->counters();
   for (std::size_t c = 0; c < cells; ++c) {
     coll[c] = static_cast<double>(counters.collisions[c]);
     aggl[c] = static_cast<double>(counters.agglomerating[c]);
@@ -249,19 +224,20 @@ void Simulation::writeFields(core::RunOutput& out) {
                             {"granular_temperature", theta}, {"collisions", coll},
                             {"agglomerating_collisions", aggl}, {"parcel_steps", steps},
                             {"granular_temperature_subcell", theta_sub}});
-  m_particles.collisions().resetCounters();
+  m_particles->resetCounters();
   double mean_solids = 0.0;
   for (double s : solids) mean_solids += s;
   m_solids_fraction_samples.push_back(mean_solids / static_cast<double>(cells));
 }
 
 void Simulation::writeParcels(core::RunOutput& out) const {
-  const dsmc::Parcels& parcels = m_particles.parcels();
+  const dsmc::Parcels& parcels = m_particles->parcels();
   const std::size_t n = parcels.size();
+  const std::vector<std::int64_t> labels = m_particles->agglomerateLabels();
   std::vector<double> ids(n), agglomerate(n, -1.0);
   for (std::size_t k = 0; k < n; ++k) {
     ids[k] = static_cast<double>(parcels.id()[k]);
-    if (m_tracker) agglomerate[k] = static_cast<double>(m_tracker->agglomerateId(static_cast<agglomeration::ParcelId>(parcels.id()[k])));
+    agglomerate[k] = static_cast<double>(labels[k]);
   }
   const AgglomerateStats stats = agglomerateStats();
   out.appendParcels(m_time, {{"x", "m", parcels.x()}, {"y", "m", parcels.y()}, {"u", "m/s", parcels.u()},
@@ -297,7 +273,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
     if (!checkpoint.empty() && checkpoint_every > 0 && step % checkpoint_every == 0) {
       saveCheckpoint(checkpoint, out.written());
     }
-    if (progress) progress->update(m_time, step, static_cast<long>(m_particles.parcels().size()));
+    if (progress) progress->update(m_time, step, static_cast<long>(m_particles->parcels().size()));
   }
   if (progress) progress->done();
   if (!checkpoint.empty()) saveCheckpoint(checkpoint, out.written());
@@ -305,10 +281,10 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   t.simulated_time = m_time;
   t.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   t.gas_steps = m_gas_steps;
-  t.particle_steps = m_particles.stepIndex();
+  t.particle_steps = m_particles->stepIndex();
   t.parcel_steps = m_parcel_steps;
-  t.collisions = m_particles.collisions().counters().total_collisions;
-  t.agglomerating = m_particles.collisions().counters().total_agglomerating;
+  t.collisions = m_particles->counters().total_collisions;
+  t.agglomerating = m_particles->counters().total_agglomerating;
   const std::size_t half = m_solids_fraction_samples.size() / 2;
   double sum = 0.0;
   for (std::size_t k = half; k < m_solids_fraction_samples.size(); ++k) sum += m_solids_fraction_samples[k];

@@ -1,6 +1,8 @@
 #pragma once
 /// \file The coupled run: gas steps, particle sub-steps (collide, push, walls, inject),
 /// two-way coupling, sampling into the run output, blow-up detection and interruption.
+/// The particle sub-steps are those of the selected ParticleSolver: DSMC (below) or
+/// soft-sphere DEM (app/DemParticles.hpp), with the same coupling and outputs.
 ///
 /// One gas step of length Δt_g holds n = Δt_g/Δt_p particle sub-steps, each
 ///   sort by DSMC bin → collide (DSMC) → cohesive force → push in the frozen gas (exact
@@ -19,7 +21,7 @@
 #include "app/GasPhase.hpp"
 #include "core/Progress.hpp"
 #include "core/RunOutput.hpp"
-#include "dsmc/ParticlePhase.hpp"
+#include "app/ParticleSolver.hpp"
 
 namespace riser::app {
 
@@ -60,8 +62,10 @@ class Simulation {
   /// of the same case; returns the sample counts to truncate the output to.
   core::ResumePoint loadCheckpoint(const std::string& path);
 
-  const dsmc::Parcels& parcels() const { return m_particles.parcels(); }
-  const dsmc::ParcelBalance& balance() const { return m_particles.balance(); }
+  const dsmc::Parcels& parcels() const { return m_particles->parcels(); }
+  const dsmc::ParcelBalance& balance() const { return m_particles->balance(); }
+  /// The particle path (DSMC or DEM) the case selected.
+  const ParticleSolver& particles() const { return *m_particles; }
   double time() const { return m_time; }
 
  private:
@@ -83,8 +87,7 @@ class Simulation {
   Case& m_case;
   const core::Grid& m_grid;
   std::unique_ptr<GasPhase> m_gas;
-  dsmc::ParticlePhase m_particles;
-  std::unique_ptr<agglomeration::AgglomerateTracker> m_tracker;  ///< bonds of agglomerating collisions
+  std::unique_ptr<ParticleSolver> m_particles;  ///< collision.model dsmc | none | dem
   std::vector<double> m_porosity, m_beta, m_sx, m_sy;
   gas::StepReport m_last_gas;
   double m_time = 0.0;

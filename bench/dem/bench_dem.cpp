@@ -1,8 +1,10 @@
 // DEM particle-steps per second in the homogeneous cooling box (e = 0.9, areal solids
 // fraction 0.05, linear spring-dashpot with t_c = t_free/100, 30 steps per contact), the
-// set-up of tests/dem/test_cooling.cpp, at 1e4 and 1e5 particles.
+// set-up of tests/dem/test_cooling.cpp, at 1e4 and 1e5 particles, on 1 and 2 OpenMP threads
+// (second argument).
 
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 #include <memory>
@@ -52,6 +54,7 @@ std::unique_ptr<dem::DemPhase> coolingBox(int n_side) {
 }
 
 void BM_DemCoolingBox(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
   auto box = coolingBox(static_cast<int>(state.range(0)));
   const double n = static_cast<double>(box->parcels().size());
   for (auto _ : state) box->step(box->timeStep());
@@ -61,5 +64,5 @@ void BM_DemCoolingBox(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DemCoolingBox)->Arg(100)->Arg(317)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_DemCoolingBox)->ArgsProduct({{100, 317}, {1, 2}})->ArgNames({"side", "threads"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_MAIN();

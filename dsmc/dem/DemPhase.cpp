@@ -1,6 +1,7 @@
 #include "dsmc/dem/DemPhase.hpp"
 
 #include <Eigen/Geometry>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -112,17 +113,27 @@ std::size_t DemPhase::add(const DemParticle& particle) {
   return k;
 }
 
+std::size_t DemPhase::inject(const DemParticle& particle) {
+  const std::size_t k = add(particle);
+  --m_balance.initial;  // entered through the inlet, not placed at t = 0
+  ++m_balance.injected;
+  m_balance.mass_in += sphereMass(particle.state.diameter, particle.state.density);
+  return k;
+}
+
 void DemPhase::step(double dt) {
   if (dt > m_dt_max * (1.0 + 1e-12)) {
     std::ostringstream msg;
     msg << "DEM step " << dt << " s exceeds the largest allowed step " << m_dt_max << " s";
     throw std::invalid_argument(msg.str());
   }
-  if (!m_forces_valid) computeForces(0.0);  // forces at t for the first half-kick (springs unchanged)
+  // Forces at t for the first half-kick (springs unchanged, nothing counted: the step
+  // below counts this configuration).
+  if (!m_forces_valid) computeForces(0.0, false);
   kick(0.5 * dt);
   drift(dt);
   applySides();
-  computeForces(dt);
+  computeForces(dt, true);
   kick(0.5 * dt);
   m_time += dt;
   ++m_step;
@@ -135,14 +146,18 @@ void DemPhase::advance(double dt_outer) {
 }
 
 void DemPhase::kick(double half_dt) {
-  // Reads forces/torques, writes velocities and angular velocities; I = (2/5) m R^2.
+  // Reads forces/torques and the external force, writes velocities and angular velocities;
+  // I = (2/5) m R^2. The external force is held constant over the step (both half-kicks use
+  // the value set before it), so its impulse is exactly F_ext dt: the drag the caller
+  // deposits in the gas is the drag the particles received.
   auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
   const auto d = m_parcels.diameter(), rho = m_parcels.density();
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
     const double m = sphereMass(d[k], rho[k]);
     const double inv_m = half_dt / m, inv_i = half_dt / (0.1 * m * d[k] * d[k]);
-    u[k] += m_fx[k] * inv_m;
-    v[k] += m_fy[k] * inv_m;
+    u[k] += (m_fx[k] + m_ext_x[k]) * inv_m;
+    v[k] += (m_fy[k] + m_ext_y[k]) * inv_m;
     w[k] += m_fz[k] * inv_m;
     m_ox[k] += m_tx[k] * inv_i;
     m_oy[k] += m_ty[k] * inv_i;
@@ -153,6 +168,7 @@ void DemPhase::kick(double half_dt) {
 void DemPhase::drift(double dt) {
   auto x = m_parcels.x(), y = m_parcels.y();
   const auto u = m_parcels.u(), v = m_parcels.v();
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
     x[k] += u[k] * dt;
     y[k] += v[k] * dt;
@@ -248,45 +264,87 @@ const Contact* DemPhase::previous(std::uint64_t a, std::uint64_t b) const {
   return (it != m_contacts.end() && it->a == a && it->b == b) ? &*it : nullptr;
 }
 
-void DemPhase::computeForces(double dt) {
-  // Writes m_fx.. m_tz (gravity + external + contacts + cohesion) and m_next -> m_contacts.
+void DemPhase::computeForces(double dt, bool count) {
+  // Writes m_fx.. m_tz (gravity + contacts + cohesion) and m_next -> m_contacts; counts
+  // contacts and particle-steps when `count`.
   const std::size_t n = m_parcels.size();
   const auto d = m_parcels.diameter(), rho = m_parcels.density();
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const double m = sphereMass(d[k], rho[k]);
-    m_fx[k] = m * m_setup.gravity.x() + m_ext_x[k];
-    m_fy[k] = m * m_setup.gravity.y() + m_ext_y[k];
+    m_fx[k] = m * m_setup.gravity.x();
+    m_fy[k] = m * m_setup.gravity.y();
     m_fz[k] = m_tx[k] = m_ty[k] = m_tz[k] = 0.0;
   }
   buildCells();
-  m_next.clear();
   const core::Grid& g = m_setup.grid;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n && count; ++k)
     ++m_counters.parcel_steps[g.index(g.column(m_parcels.x()[k]), g.row(m_parcels.y()[k]))];
+  m_thread_contacts.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  for (auto& list : m_thread_contacts) list.clear();
+  const int cells = m_ncx * m_ncy;
+  // Reads positions, velocities and m_contacts; writes only this thread's contact list.
+#pragma omp parallel
+  {
+    std::vector<Contact>& out = m_thread_contacts[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 8) nowait
+    for (int c = 0; c < cells; ++c) cellContacts(c % m_ncx, c / m_ncx, dt, out);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) wallContacts(static_cast<std::uint32_t>(i), dt, out);
+  }
+  m_next.clear();
+  for (const auto& list : m_thread_contacts) m_next.insert(m_next.end(), list.begin(), list.end());
+  std::sort(m_next.begin(), m_next.end(), [](const Contact& l, const Contact& r) { return keyLess(l, r.a, r.b); });
+  applyContacts(count);
+  m_contacts.swap(m_next);
+  m_forces_valid = true;
+}
+
+void DemPhase::cellContacts(int cx, int cy, double dt, std::vector<Contact>& out) const {
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
   // Half stencil: own cell (j after i) and the neighbours E, NW, N, NE.
   static constexpr int OFFSETS[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (int cy = 0; cy < m_ncy; ++cy) {
-    for (int cx = 0; cx < m_ncx; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cx + m_ncx * cy);
-      for (std::uint32_t a = m_cell_start[c]; a < m_cell_start[c + 1]; ++a) {
-        const std::uint32_t i = m_cell_items[a];
-        for (std::uint32_t b = a + 1; b < m_cell_start[c + 1]; ++b) pairContact(i, m_cell_items[b], dt);
-        for (const auto& o : OFFSETS) {
-          int nx = cx + o[0], ny = cy + o[1];
-          if (px) nx = (nx + m_ncx) % m_ncx;
-          if (py) ny = (ny + m_ncy) % m_ncy;
-          if (nx < 0 || nx >= m_ncx || ny < 0 || ny >= m_ncy) continue;
-          const std::size_t cn = static_cast<std::size_t>(nx + m_ncx * ny);
-          for (std::uint32_t b = m_cell_start[cn]; b < m_cell_start[cn + 1]; ++b) pairContact(i, m_cell_items[b], dt);
-        }
-      }
+  const std::size_t c = static_cast<std::size_t>(cx + m_ncx * cy);
+  for (std::uint32_t a = m_cell_start[c]; a < m_cell_start[c + 1]; ++a) {
+    const std::uint32_t i = m_cell_items[a];
+    for (std::uint32_t b = a + 1; b < m_cell_start[c + 1]; ++b) pairContact(i, m_cell_items[b], dt, out);
+    for (const auto& o : OFFSETS) {
+      int nx = cx + o[0], ny = cy + o[1];
+      if (px) nx = (nx + m_ncx) % m_ncx;
+      if (py) ny = (ny + m_ncy) % m_ncy;
+      if (nx < 0 || nx >= m_ncx || ny < 0 || ny >= m_ncy) continue;
+      const std::size_t cn = static_cast<std::size_t>(nx + m_ncx * ny);
+      for (std::uint32_t b = m_cell_start[cn]; b < m_cell_start[cn + 1]; ++b) pairContact(i, m_cell_items[b], dt, out);
     }
   }
-  for (std::uint32_t i = 0; i < n; ++i) wallContacts(i, dt);
-  std::sort(m_next.begin(), m_next.end(), [](const Contact& l, const Contact& r) { return keyLess(l, r.a, r.b); });
-  m_contacts.swap(m_next);
-  m_forces_valid = true;
+}
+
+void DemPhase::applyContacts(bool count) {
+  // Serial over the sorted contacts: each particle's sum runs in (id_lo, id_hi) order.
+  const core::Grid& grid = m_setup.grid;
+  const auto d = m_parcels.diameter();
+  for (const Contact& c : m_next) {
+    const std::uint32_t i = c.i;
+    const double r_i = 0.5 * d[i];
+    m_fx[i] += c.force[0], m_fy[i] += c.force[1], m_fz[i] += c.force[2];
+    m_tx[i] += r_i * c.torque[0], m_ty[i] += r_i * c.torque[1], m_tz[i] += r_i * c.torque[2];
+    if (c.b >= WALL_KEY) {
+      if (count && c.fresh) ++m_counters.total_wall_collisions;
+      continue;
+    }
+    const std::uint32_t j = c.j;
+    const double r_j = 0.5 * d[j];
+    m_fx[j] -= c.force[0], m_fy[j] -= c.force[1], m_fz[j] -= c.force[2];
+    m_tx[j] += r_j * c.torque[0], m_ty[j] += r_j * c.torque[1], m_tz[j] += r_j * c.torque[2];
+    if (!count || !c.touching) continue;
+    const std::size_t cell = grid.index(grid.column(m_parcels.x()[i]), grid.row(m_parcels.y()[i]));
+    ++m_counters.contact_steps[cell];
+    ++m_counters.total_contact_steps;
+    if (c.fresh) {
+      ++m_counters.collisions[cell];
+      ++m_counters.total_collisions;
+    }
+  }
 }
 
 void DemPhase::contactForce(const PairProperties& pair, const Vec3& n, double overlap, const Vec3& g, double* xi,
@@ -317,8 +375,8 @@ void DemPhase::contactForce(const PairProperties& pair, const Vec3& n, double ov
   f_on_a = -f_n * n + f_t;
 }
 
-void DemPhase::pairContact(std::uint32_t i, std::uint32_t j, double dt) {
-  // Reads positions/velocities of i, j; adds to their forces and torques; appends to m_next.
+void DemPhase::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vector<Contact>& out) const {
+  // Reads positions/velocities of i, j and m_contacts; appends the contact record to `out`.
   const auto id = m_parcels.id();
   if (id[i] > id[j]) std::swap(i, j);  // the spring belongs to (lower id, higher id)
   const core::Grid& grid = m_setup.grid;
@@ -360,37 +418,30 @@ void DemPhase::pairContact(std::uint32_t i, std::uint32_t j, double dt) {
     Vec3 f_t;
     contactForce(pair, n, overlap, g, c.xi, dt, f, f_t);
     const Vec3 torque = n.cross(f_t);  // per unit radius; same sign for i and j
-    m_tx[i] += r_i * torque.x(), m_ty[i] += r_i * torque.y(), m_tz[i] += r_i * torque.z();
-    m_tx[j] += r_j * torque.x(), m_ty[j] += r_j * torque.y(), m_tz[j] += r_j * torque.z();
-    const std::size_t cell = grid.index(grid.column(m_parcels.x()[i]), grid.row(m_parcels.y()[i]));
-    ++m_counters.contact_steps[cell];
-    ++m_counters.total_contact_steps;
-    if (!was_touching) {
-      ++m_counters.collisions[cell];
-      ++m_counters.total_collisions;
-    }
+    std::copy(torque.data(), torque.data() + 3, c.torque);
+    c.fresh = !was_touching;
   }
   if (bonded && m_setup.cohesion) {
     // Cohesion up to x_max, held at F(x_min) below x_min (CohesionForceLaw contract), attractive.
     const double x = std::max(-overlap, m_setup.cohesion->minSeparation(geom));
     f += m_setup.cohesion->force(x, geom) * n;
   }
-  m_fx[i] += f.x(), m_fy[i] += f.y(), m_fz[i] += f.z();
-  m_fx[j] -= f.x(), m_fy[j] -= f.y(), m_fz[j] -= f.z();
-  m_next.push_back(c);
+  std::copy(f.data(), f.data() + 3, c.force);
+  out.push_back(c);
 }
 
-void DemPhase::wallContacts(std::uint32_t i, double dt) {
+void DemPhase::wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out) const {
   const core::Boundaries& s = m_setup.sides;
   const core::Grid& g = m_setup.grid;
   const double r = 0.5 * m_parcels.diameter()[i], x = m_parcels.x()[i], y = m_parcels.y()[i];
-  if (s.left.kind == core::BoundaryKind::Wall) wallContact(i, 0, r - x, Vec3(-1, 0, 0), dt);
-  if (s.right.kind == core::BoundaryKind::Wall) wallContact(i, 1, r - (g.width - x), Vec3(1, 0, 0), dt);
-  if (s.bottom.kind == core::BoundaryKind::Wall) wallContact(i, 2, r - y, Vec3(0, -1, 0), dt);
-  if (s.top.kind == core::BoundaryKind::Wall) wallContact(i, 3, r - (g.height - y), Vec3(0, 1, 0), dt);
+  if (s.left.kind == core::BoundaryKind::Wall) wallContact(i, 0, r - x, Vec3(-1, 0, 0), dt, out);
+  if (s.right.kind == core::BoundaryKind::Wall) wallContact(i, 1, r - (g.width - x), Vec3(1, 0, 0), dt, out);
+  if (s.bottom.kind == core::BoundaryKind::Wall) wallContact(i, 2, r - y, Vec3(0, -1, 0), dt, out);
+  if (s.top.kind == core::BoundaryKind::Wall) wallContact(i, 3, r - (g.height - y), Vec3(0, 1, 0), dt, out);
 }
 
-void DemPhase::wallContact(std::uint32_t i, int side, double overlap, const Vec3& n, double dt) {
+void DemPhase::wallContact(std::uint32_t i, int side, double overlap, const Vec3& n, double dt,
+                           std::vector<Contact>& out) const {
   // A wall is a sphere of infinite mass and radius at rest: m* = m, R* = R.
   const double r = 0.5 * m_parcels.diameter()[i];
   const double m = sphereMass(2.0 * r, m_parcels.density()[i]);
@@ -420,13 +471,13 @@ void DemPhase::wallContact(std::uint32_t i, int side, double overlap, const Vec3
     const Vec3 w(m_ox[i], m_oy[i], m_oz[i]);
     Vec3 f_t;
     contactForce(pair, n, overlap, v + w.cross(r * n), c.xi, dt, f, f_t);
-    const Vec3 torque = r * n.cross(f_t);
-    m_tx[i] += torque.x(), m_ty[i] += torque.y(), m_tz[i] += torque.z();
-    if (!was_touching) ++m_counters.total_wall_collisions;
+    const Vec3 torque = n.cross(f_t);  // per unit radius
+    std::copy(torque.data(), torque.data() + 3, c.torque);
+    c.fresh = !was_touching;
   }
   if (bonded) f += m_setup.cohesion->force(std::max(-overlap, m_setup.cohesion->minSeparation(geom)), geom) * n;
-  m_fx[i] += f.x(), m_fy[i] += f.y(), m_fz[i] += f.z();
-  m_next.push_back(c);
+  std::copy(f.data(), f.data() + 3, c.force);
+  out.push_back(c);
 }
 
 std::size_t DemPhase::touchingContacts() const {

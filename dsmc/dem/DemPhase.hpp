@@ -10,6 +10,12 @@
 /// Forces at the end of a step are kept for the first half-kick of the next, so a step
 /// costs one force evaluation. The contact list is sorted by (id_lo, id_hi) and carries the
 /// tangential spring from step to step; nothing allocates once the buffers have grown.
+///
+/// OpenMP: threads share the neighbour cells; each pair (half stencil) is evaluated once
+/// and written as a contact record (force, torque) into its thread's list, never into the
+/// particles. The lists are merged and sorted by (id_lo, id_hi), and the forces are added
+/// to the particles in that order, so every sum has a fixed order and the result is
+/// bit-identical for any number of threads (tested).
 
 #include <Eigen/Core>
 
@@ -83,6 +89,9 @@ struct Contact {
   std::uint32_t i = 0, j = 0;      ///< indices at the last force evaluation
   bool touching = false;           ///< mechanical contact (else only within cohesive range)
   bool bonded = false;             ///< within the cohesive range (agglomerate bond)
+  bool fresh = false;              ///< touching now but not at the previous step (a collision)
+  double force[3] = {0.0, 0.0, 0.0};   ///< on a (contact + cohesion; b gets minus this), N
+  double torque[3] = {0.0, 0.0, 0.0};  ///< n x F_t: torque on a and on b per unit radius, N
 };
 
 class DemPhase {
@@ -91,8 +100,10 @@ class DemPhase {
   DemPhase(const DemPhase&) = delete;
   DemPhase& operator=(const DemPhase&) = delete;
 
-  /// Adds a particle and returns its index.
+  /// Adds a particle present at the start (balance().initial) and returns its index.
   std::size_t add(const DemParticle& particle);
+  /// Adds a particle that entered through the inlet (balance().injected, mass_in).
+  std::size_t inject(const DemParticle& particle);
   /// The step advance() uses: configured, or automatic from the time-step rule, s.
   double timeStep() const { return m_dt; }
   /// Largest allowed step: t_c / min_steps_per_contact of the reference pair, s.
@@ -112,7 +123,8 @@ class DemPhase {
   std::span<const double> omegaX() const { return m_ox; }
   std::span<const double> omegaY() const { return m_oy; }
   std::span<const double> omegaZ() const { return m_oz; }
-  /// Per-particle external force (drag from the caller), N; kept until overwritten.
+  /// Per-particle external force (drag from the caller), N; kept until overwritten and held
+  /// constant over each step, so a step of length dt delivers exactly F_ext dt.
   std::span<double> externalForceX() { return m_ext_x; }
   std::span<double> externalForceY() { return m_ext_y; }
   /// The contact list after the last step, sorted by (a, b).
@@ -141,10 +153,15 @@ class DemPhase {
   void drift(double dt);
   void applySides();
   void buildCells();
-  void computeForces(double dt);
-  void pairContact(std::uint32_t i, std::uint32_t j, double dt);
-  void wallContacts(std::uint32_t i, double dt);
-  void wallContact(std::uint32_t i, int side, double overlap, const Eigen::Vector3d& n, double dt);
+  void computeForces(double dt, bool count);
+  /// The contacts of the particles in neighbour cell `c` (half stencil) into `out`.
+  void cellContacts(int cx, int cy, double dt, std::vector<Contact>& out) const;
+  void pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vector<Contact>& out) const;
+  void wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out) const;
+  void wallContact(std::uint32_t i, int side, double overlap, const Eigen::Vector3d& n, double dt,
+                   std::vector<Contact>& out) const;
+  /// Adds the forces and torques of m_next (sorted) to the particles and counts collisions.
+  void applyContacts(bool count);
   /// Spring-dashpot-friction of one touching contact; returns the force on a and writes the
   /// torque arm's force (tangential part).
   void contactForce(const PairProperties& pair, const Eigen::Vector3d& n, double overlap,
@@ -157,6 +174,7 @@ class DemPhase {
   dsmc::Parcels m_parcels;
   std::vector<double> m_ox, m_oy, m_oz, m_fx, m_fy, m_fz, m_tx, m_ty, m_tz, m_ext_x, m_ext_y;
   std::vector<Contact> m_contacts, m_next;
+  std::vector<std::vector<Contact>> m_thread_contacts;  ///< per OpenMP thread, merged into m_next
   // Cell list: particles of cell c are m_cell_items[m_cell_start[c] .. m_cell_start[c + 1]).
   int m_ncx = 1, m_ncy = 1;
   double m_cw = 1.0, m_ch = 1.0;

@@ -27,3 +27,10 @@ if(SYSTEM_PYTHON3)
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/input_reference.py $<TARGET_FILE:riser> --check)
   set_tests_properties(input_reference_up_to_date PROPERTIES LABELS "app")
 endif()
+
+# collision.model: dem through the run driver (inputs/dem_small_riser.yaml).
+riser_add_test(app_dem_tests
+  SOURCES DemRunTest.cpp
+  LIBS riser_app
+  LABELS app
+  TIMEOUT 300)
