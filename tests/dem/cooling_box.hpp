@@ -21,9 +21,10 @@ inline double collisionFrequency(double phi, double theta) {
 }
 
 /// Frictionless linear contacts with t_c = t_free / 100 (t_free = 1/nu0), 30 steps per contact.
-inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_fraction, double steps = 30.0) {
+inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_fraction, double steps = 30.0,
+                                          double phi = PHI) {
   const double m_eff = 0.5 * RHO * core::PI * D * D * D / 6.0;
-  const double t_c = contact_fraction / collisionFrequency(PHI, THETA0);
+  const double t_c = contact_fraction / collisionFrequency(phi, THETA0);
   LinearSpringDashpotParams p;
   p.restitution = e;
   p.friction = 0.0;
@@ -43,10 +44,10 @@ inline std::unique_ptr<DemPhase> emptyBox(double side, double e, double contact_
 /// mean), relaxed elastically for 5 collision times so the pair structure is that of the
 /// equilibrium disk gas, then handed to a box with restitution e.
 inline std::unique_ptr<DemPhase> makeBox(int n_side, double e, std::uint64_t seed, double contact_fraction = 0.01,
-                                         double steps = 30.0) {
+                                         double steps = 30.0, double phi = PHI) {
   const int n = n_side * n_side;
-  const double side = std::sqrt(n / numberDensity(PHI));
-  auto warm = emptyBox(side, 1.0, contact_fraction, steps);
+  const double side = std::sqrt(n / numberDensity(phi));
+  auto warm = emptyBox(side, 1.0, contact_fraction, steps, phi);
   const double pitch = side / n_side, jitter = 0.5 * (pitch - D) * 0.9;
   std::vector<double> u(n), v(n);
   double mu = 0.0, mv = 0.0;
@@ -62,10 +63,10 @@ inline std::unique_ptr<DemPhase> makeBox(int n_side, double e, std::uint64_t see
     const double y = (k / n_side + 0.5) * pitch + jitter * (2.0 * rng.uniform() - 1.0);
     warm->add({{.x = x, .y = y, .u = u[k] - mu, .v = v[k] - mv, .diameter = D, .density = RHO}});
   }
-  const double t_warm = 5.0 / collisionFrequency(PHI, THETA0);
+  const double t_warm = 5.0 / collisionFrequency(phi, THETA0);
   while (warm->time() < t_warm) warm->step(warm->timeStep());
   if (e == 1.0) return warm;
-  auto dem = emptyBox(side, e, contact_fraction, steps);
+  auto dem = emptyBox(side, e, contact_fraction, steps, phi);
   const dsmc::Parcels& p = warm->parcels();
   for (std::size_t k = 0; k < p.size(); ++k)
     dem->add({{.x = p.x()[k], .y = p.y()[k], .u = p.u()[k], .v = p.v()[k], .diameter = D, .density = RHO}});
@@ -96,6 +97,19 @@ inline double haffTauRatio(int n_side, double e, std::uint64_t seed, double cont
     sxx += (dem->time() - t0) * (dem->time() - t0);
   }
   return sxx / sxy / tau;
+}
+
+/// Elastic box at areal fraction phi: measured collisions per particle per second over
+/// `collision_times` mean free times, divided by the hard-disk value 2 d n g0 sqrt(pi theta).
+inline double elasticFrequencyRatio(int n_side, double phi, std::uint64_t seed, double collision_times) {
+  auto dem = makeBox(n_side, 1.0, seed, 0.01, 30.0, phi);
+  const double theta = inPlaneTemperature(*dem);
+  const double nu = collisionFrequency(phi, theta);
+  const std::uint64_t c0 = dem->counters().total_collisions;
+  const double t0 = dem->time();
+  while (dem->time() - t0 < collision_times / nu) dem->step(dem->timeStep());
+  const double n = static_cast<double>(dem->parcels().size());
+  return 2.0 * static_cast<double>(dem->counters().total_collisions - c0) / (n * (dem->time() - t0)) / nu;
 }
 
 }  // namespace riser::dem::test

@@ -2,6 +2,7 @@
 //   dem_verify restitution OUT.csv   measured vs input restitution, both laws, steps per contact
 //   dem_verify vcrit OUT.csv         critical sticking velocity from bisection vs seed 004 Eq. (2)
 //   dem_verify haff OUT.csv          Haff tau ratio vs contact softness and steps per contact
+//   dem_verify dsmc OUT.csv          DEM and DSMC elastic-box collision frequency / own theory vs phi
 
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "agglomeration/SquareForce.hpp"
 #include "cooling_box.hpp"
 #include "dem_test_util.hpp"
+#include "dem_vs_dsmc.hpp"
 
 using namespace riser;
 using namespace riser::dem;
@@ -61,7 +63,7 @@ bool sticks(double v0, double e, double f_max, double x_max, double steps) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: dem_verify restitution|vcrit|haff OUT.csv\n");
+    std::fprintf(stderr, "usage: dem_verify restitution|vcrit|haff|dsmc OUT.csv\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -100,6 +102,19 @@ int main(int argc, char** argv) {
           std::printf("cf %g steps %g seed %llu tau ratio %.4f\n", cf, steps, static_cast<unsigned long long>(seed), r);
           std::fflush(stdout);
         }
+  } else if (what == "dsmc") {
+    // The same slab: DEM at areal fraction phi, DSMC at eps_s = (2/3) phi with Carnahan-Starling g0.
+    out << "phi,eps_s,seed,dem_ratio,dsmc_ratio,correction\n";
+    for (double phi : {0.01, 0.02, 0.05, 0.1, 0.2})
+      for (std::uint64_t seed : {7u, 8u}) {
+        const double dem = test::elasticFrequencyRatio(32, phi, seed, 25.0);
+        const auto dsmc = test::dsmcFrequency(phi, seed);
+        out << phi << ',' << test::slabVolumeFraction(phi) << ',' << seed << ',' << dem << ','
+            << dsmc.measured / dsmc.theory << ',' << test::dimensionalCorrection(phi) << std::endl;
+        std::printf("phi %g seed %llu dem %.4f dsmc %.4f\n", phi, static_cast<unsigned long long>(seed), dem,
+                    dsmc.measured / dsmc.theory);
+        std::fflush(stdout);
+      }
   } else {
     std::fprintf(stderr, "unknown case %s\n", what.c_str());
     return 2;
