@@ -26,7 +26,7 @@ dsmc::ParticlePhaseSetup particleSetup(Case& c) {
 DsmcParticles::DsmcParticles(Case& c) : m_phase(particleSetup(c)) {
   if (c.tracking.enabled) {
     m_tracker = std::make_unique<agglomeration::AgglomerateTracker>();
-    m_phase.track(m_tracker.get());
+    m_phase.track(m_tracker.get(), c.tracking);
   }
   m_phase.placeInitial();
 }
