@@ -14,3 +14,6 @@ add_library(riser_gas
 )
 target_include_directories(riser_gas PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riser_gas PUBLIC riser_core Eigen3::Eigen PkgConfig::FFTW3 PRIVATE riser_warnings)
+# No errno from sqrt (nothing here reads errno): lets the strain-rate loop vectorise; results
+# are unchanged.
+target_compile_options(riser_gas PRIVATE -fno-math-errno)

@@ -20,7 +20,7 @@ using detail::tangential;
 }  // namespace
 
 void GasSolver::Coefficients::resize(std::size_t n) {
-  for (auto* a : {&ap, &ae, &aw, &an, &as, &b}) a->assign(n, 0.0);
+  for (auto* a : {&ap, &ae, &aw, &an, &as, &b, &rest}) a->assign(n, 0.0);
 }
 
 GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const GasParams& params)
@@ -65,7 +65,8 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   for (auto* a : {&m_dudy, &m_dvdx, &m_qx, &m_qy}) a->assign(ncorner, 0.0);
   m_tx.assign(nc, 0.0);
   m_ty.assign(nc, 0.0);
-  m_dc_row.assign(static_cast<std::size_t>(nx) + 1, 0.0);
+  m_line_stride = static_cast<std::size_t>(nx) + 2;
+  m_lines.assign(9 * m_line_stride, 0.0);
   m_eps_u.assign(nu, 1.0);
   m_eps_u_old.assign(nu, 1.0);
   m_eps_v.assign(nv, 1.0);
@@ -129,6 +130,7 @@ void GasSolver::setPorosity(std::span<const double> eps_g) {
   if (m_step == 0) std::copy(eps_g.begin(), eps_g.end(), m_eps_old.begin());  // the initial field
   updateFacePorosity();
   m_coefficients_dirty = true;
+  m_assembly_current = false;
 }
 
 void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<const double> source_x,
@@ -136,11 +138,13 @@ void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<co
   if (beta.size() != m_beta.size() || source_x.size() != m_sx.size() || source_y.size() != m_sy.size()) {
     throw std::invalid_argument("GasSolver::setInterphaseCoupling: arrays must have nx*ny entries");
   }
-  bool beta_changed = false;
+  bool beta_changed = false, source_changed = false;
   for (std::size_t c = 0; c < beta.size(); ++c) {
     if (!(beta[c] >= 0.0)) throw std::invalid_argument("GasSolver::setInterphaseCoupling: beta must be >= 0");
     beta_changed = beta_changed || beta[c] != m_beta[c];
+    source_changed = source_changed || source_x[c] != m_sx[c] || source_y[c] != m_sy[c];
   }
+  if (beta_changed || source_changed) m_assembly_current = false;
   std::copy(beta.begin(), beta.end(), m_beta.begin());
   std::copy(source_x.begin(), source_x.end(), m_sx.begin());
   std::copy(source_y.begin(), source_y.end(), m_sy.begin());
@@ -303,20 +307,23 @@ void GasSolver::updateViscosity() {
   m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);  // seed 000 Eq. (5)
   // ε μ per cell and at the corners (mean of the up to four cells touching the corner).
   for (std::size_t c = 0; c < m_mu.size(); ++c) m_em[c] = m_eps[c] * m_mu[c];
+  // Columns i0 = i - 1, i1 = i of the corner's cells, wrapped (periodic) or clamped (walls):
+  // only the two end corners of a row differ from that, so they are set apart from the loop.
+  const int first_i0 = m_periodic_x ? nx - 1 : 0, last_i1 = m_periodic_x ? 0 : nx - 1;
   for (int j = 0; j <= ny; ++j) {
     int j0 = j - 1, j1 = j;
     if (m_periodic_y) { j0 = wrapY(j0); j1 = wrapY(j1); }
     else { j0 = std::max(j0, 0); j1 = std::min(j1, ny - 1); }
-    for (int i = 0; i <= nx; ++i) {
-      int i0 = i - 1, i1 = i;
-      if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
-      else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
-      const std::size_t k = i + sc * j;
-      m_corner_em[k] = 0.25 * (m_em[ic(i0, j0)] + m_em[ic(i1, j0)] + m_em[ic(i0, j1)] + m_em[ic(i1, j1)]);
-      // the parts of ε τ_xy (seed 000 Eq. 4) not treated implicitly by each component
-      m_qx[k] = m_corner_em[k] * m_dvdx[k];
-      m_qy[k] = m_corner_em[k] * m_dudy[k];
-    }
+    const double *e0 = m_em.data() + ic(0, j0), *e1 = m_em.data() + ic(0, j1);
+    double* ce = m_corner_em.data() + sc * j;
+    ce[0] = 0.25 * (e0[first_i0] + e0[0] + e1[first_i0] + e1[0]);
+    for (int i = 1; i < nx; ++i) ce[i] = 0.25 * (e0[i - 1] + e0[i] + e1[i - 1] + e1[i]);
+    ce[nx] = 0.25 * (e0[nx - 1] + e0[last_i1] + e1[nx - 1] + e1[last_i1]);
+  }
+  // the parts of ε τ_xy (seed 000 Eq. 4) not treated implicitly by each component
+  for (std::size_t k = 0; k < m_corner_em.size(); ++k) {
+    m_qx[k] = m_corner_em[k] * m_dvdx[k];
+    m_qy[k] = m_corner_em[k] * m_dudy[k];
   }
   // the parts of ε τ_xx and ε τ_yy not treated implicitly: ε μ (∂u/∂x − ⅔ ∇·u), ε μ (∂v/∂y − ⅔ ∇·u)
   for (int j = 0; j < ny; ++j) {
@@ -471,15 +478,24 @@ StepReport GasSolver::advance(double dt) {
   // Outer iterations. Iteration k ≥ 2 starts by testing the fixed point: if the corrected
   // field already satisfies the freshly assembled momentum equations (the continuity
   // equation it satisfies after every correction, to the pressure solver's tolerance), stop.
+  // The first predictor reuses the last step's convergence-check assembly when it is still
+  // that of the current state (same field, ε, β, s and Δt): only the u_old term is new.
   for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
-    refreshDerived();
-    assembleU(dt);
-    assembleV(dt);
+    if (k == 1 && m_assembly_current && m_assembly_dt == dt) {
+      refreshTimeTerm(dt);
+    } else {
+      refreshDerived();
+      assembleU(dt);
+      assembleV(dt);
+    }
+    m_assembly_current = false;
     if (k > 1) {  // the first field is the previous step's: no point testing it
       report.momentum_residual = std::max(momentumResidualU(), momentumResidualV()) / u_ref;
       if (!std::isfinite(report.momentum_residual)) throwDiverged("non-finite momentum residual");
       if (report.momentum_residual <= m_params.solver.tolerance) {
         report.converged = true;
+        m_assembly_current = true;  // of the final field: the next step can start from it
+        m_assembly_dt = dt;
         break;
       }
     }
@@ -498,6 +514,7 @@ StepReport GasSolver::advance(double dt) {
   }
   report.residual = massImbalance(dt) / m_ref;  // after the last correction
   report.converged = report.converged && report.residual <= m_params.solver.tolerance;
+  m_assembly_current = m_assembly_current && report.converged;
   if (!report.converged) refreshDerived();  // converged: |S| and μ_eff are already those of the final field
   checkFinite();
   std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
@@ -566,6 +583,7 @@ void GasSolver::setState(std::span<const double> u, std::span<const double> v, s
   std::copy(u.begin(), u.end(), m_u.begin());
   std::copy(v.begin(), v.end(), m_v.begin());
   std::copy(p.begin(), p.end(), m_p.begin());
+  m_assembly_current = false;
   applyBoundaryValues();
   computeFluxes();
   refreshDerived();

@@ -8,6 +8,7 @@
 /// time, SIMPLEC outer iterations per step, upwind + deferred correction convection, and a
 /// pressure correction solved by a PressureSolver (FFT/DCT by default). See docs/gas.md.
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <string>
@@ -100,6 +101,7 @@ class GasSolver {
  private:
   struct Coefficients {  // one linear equation per face: aP φ = Σ a_nb φ_nb + b
     std::vector<double> ap, ae, aw, an, as, b;  // ap holds 1/aP
+    std::vector<double> rest;                   // b without the previous step's term ρ ε_old V u_old/Δt
     void resize(std::size_t n);
   };
   std::size_t iu(int i, int j) const { return static_cast<std::size_t>(i) + static_cast<std::size_t>(m_grid.nx + 1) * j; }
@@ -133,12 +135,16 @@ class GasSolver {
   void assembleV(double dt);
   template <Convection S> void assembleUWith(double dt);
   template <Convection S> void assembleVWith(double dt);
+  void refreshTimeTerm(double dt);
   [[noreturn]] void throwDiverged(const std::string& what) const;
-  struct Stencil {  // a face and its four neighbours (itself where the coefficient is zero)
-    std::size_t P, E, W, N, S;
+  struct RowStencil {  // a row of n unknown faces from `first`; inside it the neighbours are at ±1
+    std::ptrdiff_t first = 0;
+    int n = 0;
+    std::ptrdiff_t west0 = 0, east_last = 0;  // west of the first face, east of the last (wrap, wall or itself)
+    std::ptrdiff_t north = 0, south = 0;      // offsets to the neighbouring rows (0: itself, zero coefficient)
   };
-  Stencil uStencil(int i, int j) const;
-  Stencil vStencil(int i, int j) const;
+  RowStencil uRow(int j) const;
+  RowStencil vRow(int j) const;
   double momentumResidualU() const;
   double momentumResidualV() const;
   void sweepU();
@@ -158,6 +164,11 @@ class GasSolver {
   std::unique_ptr<PressureSolver> m_pressure_solver;
   PressureSystem m_system;
   bool m_coefficients_dirty = true;
+  // The momentum coefficients in m_cu/m_cv are those of the current field, ε, β, s and
+  // m_assembly_dt (the convergence check that ended the last step assembled them), so the
+  // next step's predictor needs only its new time term.
+  bool m_assembly_current = false;
+  double m_assembly_dt = -1.0;
   double m_coefficients_dt = -1.0;
 
   std::vector<double> m_u, m_v, m_p, m_eps, m_eps_old, m_u_old, m_v_old;
@@ -166,7 +177,8 @@ class GasSolver {
   std::vector<double> m_dudy, m_dvdx;     // shear derivatives at the corners
   std::vector<double> m_tx, m_ty;         // explicit parts of ε τ_xx, ε τ_yy per cell
   std::vector<double> m_qx, m_qy;         // explicit parts of ε τ_xy per corner (for u, for v)
-  std::vector<double> m_dc_row;           // deferred fluxes of one row of faces (assembly scratch)
+  std::vector<double> m_lines;            // assembly scratch: 9 lines of face values (see GasMomentum.cpp)
+  std::size_t m_line_stride = 0;
   std::vector<double> m_eps_u, m_eps_v, m_eps_u_old, m_eps_v_old;  // face porosities
   std::vector<double> m_upad, m_vpad;     // velocities with ghost layers
   std::size_t m_upad_stride = 0, m_vpad_stride = 0;
