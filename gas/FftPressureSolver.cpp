@@ -16,10 +16,19 @@ bool uniform(const std::vector<double>& a, double ref) {
   return std::all_of(a.begin(), a.end(), [&](double v) { return std::abs(v - ref) <= 1e-12 * std::abs(ref); });
 }
 
+// Four partial sums: the additions of one sum wait on each other, four chains overlap (the
+// result differs from a single running sum by round-off only).
 double dot(std::span<const double> a, std::span<const double> b) {
-  double s = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) s += a[k] * b[k];
-  return s;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  std::size_t k = 0;
+  for (; k + 4 <= a.size(); k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < a.size(); ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
 }
 
 void removeMean(std::span<double> a) {

@@ -87,6 +87,21 @@ namespace {
 struct FaceLine {
   double *f, *d, *dc;
 };
+
+/// A face pass over n faces: face i carries the mass flux ½ (g0[i] + g1[i]), the conductance
+/// k e[i] and the deferred flux of φ between phi[i − s] (minus side) and phi[i] (plus side),
+/// φ read at i − 2s … i + s. Separate restrict-qualified arrays, so the loop vectorises.
+template <Convection scheme>
+void facePass(int n, const double* __restrict g0, const double* __restrict g1, const double* __restrict e,
+              double k, const double* __restrict phi, std::ptrdiff_t s, double* __restrict f,
+              double* __restrict d, double* __restrict dc) {
+  for (int i = 0; i < n; ++i) {
+    const double fl = 0.5 * (g0[i] + g1[i]);
+    f[i] = fl;
+    d[i] = e[i] * k;
+    dc[i] = deferredFlux<scheme>(fl, phi[i - 2 * s], phi[i - s], phi[i], phi[i + s]);
+  }
+}
 }  // namespace
 
 template <Convection scheme>
@@ -109,14 +124,9 @@ void GasSolver::assembleUWith(double dt) {
   const FaceLine xl{m_lines.data(), m_lines.data() + ln, m_lines.data() + 2 * ln};
   FaceLine nl{m_lines.data() + 3 * ln, m_lines.data() + 4 * ln, m_lines.data() + 5 * ln};
   FaceLine sl{m_lines.data() + 6 * ln, m_lines.data() + 7 * ln, m_lines.data() + 8 * ln};
-  const auto xFaces = [&](int j) {  // reads gx, em, u of row j
+  const auto xFaces = [&](int j) {  // reads gx, em, u of row j; the face of cell i lies between u(i) and u(i + 1)
     const double *g = gx + su * j, *u = up + sp * j, *e = em + static_cast<std::size_t>(nx) * j;
-    for (int i = 0; i < nx; ++i) {
-      const double f = 0.5 * (g[i] + g[i + 1]);
-      xl.f[i + 1] = f;
-      xl.d[i + 1] = e[i] * kx;
-      xl.dc[i + 1] = deferredFlux<scheme>(f, u[i - 1], u[i], u[i + 1], u[i + 2]);
-    }
+    facePass<scheme>(nx, g, g + 1, e, kx, u + 1, 1, xl.f + 1, xl.d + 1, xl.dc + 1);
     xl.f[0] = xl.f[nx];
     xl.d[0] = xl.d[nx];
     xl.dc[0] = xl.dc[nx];
@@ -132,7 +142,8 @@ void GasSolver::assembleUWith(double dt) {
       l.dc[i] = deferredFlux<scheme>(f, u[i - 2 * s], u[i - s], u[i], u[i + s]);
     };
     if (px) face(0, 0.5 * (g[nx - 1] + g[0]));
-    for (int i = std::max(lo, 1); i < hi; ++i) face(i, 0.5 * (g[i - 1] + g[i]));
+    const int i0 = std::max(lo, 1);
+    facePass<scheme>(hi - i0, g + i0 - 1, g + i0, ce + i0, ky, u + i0, s, l.f + i0, l.d + i0, l.dc + i0);
   };
   // One u-CV: P = face (i, j), cl/cr the cells west/east of it.
   const auto cv = [&](int i, int j, std::size_t cl, std::size_t cr, FaceLine xl, FaceLine nl, FaceLine sl,
@@ -214,23 +225,13 @@ void GasSolver::assembleVWith(double dt) {
   FaceLine sl{m_lines.data() + 6 * ln, m_lines.data() + 7 * ln, m_lines.data() + 8 * ln};
   const auto xFaces = [&](int j, int rb, int ra) {  // reads gx of the cell rows below/above, v of row j
     const double *gb = gx + su * rb, *ga = gx + su * ra, *ce = cem + sc * j, *v = vp + sp * j;
-    for (int i = 0; i <= nx; ++i) {
-      const double f = 0.5 * (gb[i] + ga[i]);
-      xl.f[i] = f;
-      xl.d[i] = ce[i] * kx;
-      xl.dc[i] = deferredFlux<scheme>(f, v[i - 2], v[i - 1], v[i], v[i + 1]);
-    }
+    facePass<scheme>(nx + 1, gb, ga, ce, kx, v, 1, xl.f, xl.d, xl.dc);  // corner i between v(i − 1) and v(i)
   };
   // y-faces of the v-CVs at the centres of cell row r (north of v row r, south of v row r + 1);
   // when y is periodic, row r = ny - 1 reads v row ny, the copy of row 0.
   const auto yFaces = [&](int r, const FaceLine& l) {  // reads gy of v rows r, r+1, ε μ of cell row r, v rows r-1..r+2
-    const double *g0 = gy + sv * r, *g1 = g0 + sv, *e = em + sv * r, *v = vp + sp * r;
-    for (int i = 0; i < nx; ++i) {
-      const double f = 0.5 * (g0[i] + g1[i]);
-      l.f[i] = f;
-      l.d[i] = e[i] * ky;
-      l.dc[i] = deferredFlux<scheme>(f, v[i - sp], v[i], v[i + sp], v[i + 2 * sp]);
-    }
+    const double *g0 = gy + sv * r, *g1 = g0 + sv, *e = em + sv * r, *v = vp + sp * (r + 1);
+    facePass<scheme>(nx, g0, g1, e, ky, v, sp, l.f, l.d, l.dc);  // between v(i, r) and v(i, r + 1)
   };
   // One v-CV: P = face (i, j) between cell rows rb (below) and ra (above).
   const auto cv = [&](int i, int j, int rb, int ra, FaceLine xl, FaceLine nl, FaceLine sl, auto outlet_face,

@@ -129,6 +129,7 @@ void GasSolver::setPorosity(std::span<const double> eps_g) {
   std::copy(eps_g.begin(), eps_g.end(), m_eps.begin());
   if (m_step == 0) std::copy(eps_g.begin(), eps_g.end(), m_eps_old.begin());  // the initial field
   updateFacePorosity();
+  m_porosity_set = true;
   m_coefficients_dirty = true;
   m_assembly_current = false;
 }
@@ -377,22 +378,32 @@ void GasSolver::updatePressureSystem(double dt) {
 // Pressure correction.
 
 // rhs_c = −(ρ V (ε − ε_old)/Δt + Σ outflow), seed 000 Eq. (1) per cell; returns max |imbalance|.
+// A non-finite imbalance anywhere makes `poison` non-finite (0 · ±inf and 0 · NaN are NaN), so
+// the loop needs no per-cell test; the cell is looked up only on that error path.
 double GasSolver::massImbalance(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double k = m_params.density * m_vol / dt;
-  double worst = 0.0;
+  double worst = 0.0, poison = 0.0;
   for (int j = 0; j < ny; ++j) {
+    const double *gx = m_gx.data() + iu(0, j), *gs = m_gy.data() + iv(0, j), *gn = gs + nx;
+    const double *e = m_eps.data() + ic(0, j), *e_old = m_eps_old.data() + ic(0, j);
+    double* rhs = m_rhs.data() + ic(0, j);
     for (int i = 0; i < nx; ++i) {
-      const std::size_t c = ic(i, j);
-      const double m = k * (m_eps[c] - m_eps_old[c]) + m_gx[iu(i + 1, j)] - m_gx[iu(i, j)] + m_gy[iv(i, j + 1)] -
-                       m_gy[iv(i, j)];
-      m_rhs[c] = -m;
+      const double m = k * (e[i] - e_old[i]) + gx[i + 1] - gx[i] + gn[i] - gs[i];
+      rhs[i] = -m;
       worst = std::max(worst, std::abs(m));
-      if (!std::isfinite(m)) {
-        std::ostringstream msg;
-        msg << "gas solver diverged: non-finite mass imbalance in cell (" << i << ", " << j << ") at step "
-            << m_step + 1;
-        throw std::runtime_error(msg.str());
+      poison += 0.0 * m;
+    }
+  }
+  if (!std::isfinite(poison)) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        if (!std::isfinite(m_rhs[ic(i, j)])) {
+          std::ostringstream msg;
+          msg << "gas solver diverged: non-finite mass imbalance in cell (" << i << ", " << j << ") at step "
+              << m_step + 1;
+          throw std::runtime_error(msg.str());
+        }
       }
     }
   }
@@ -449,6 +460,10 @@ void GasSolver::throwDiverged(const std::string& what) const {
 }
 
 void GasSolver::checkFinite() const {
+  double poison = 0.0;  // non-finite iff some value is (see massImbalance)
+  for (const auto* a : {&m_u, &m_v, &m_p})
+    for (double x : *a) poison += 0.0 * x;
+  if (std::isfinite(poison)) return;
   for (int j = 0; j < m_grid.ny; ++j) {
     for (int i = 0; i < m_grid.nx; ++i) {
       if (!std::isfinite(m_u[iu(i, j)]) || !std::isfinite(m_v[iv(i, j)]) || !std::isfinite(m_p[ic(i, j)])) {
@@ -465,7 +480,8 @@ StepReport GasSolver::advance(double dt) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   StepReport report;
-  updateFacePorosity();
+  if (m_face_porosity_stale) updateFacePorosity();  // ε_old changed at the end of the last step
+  m_face_porosity_stale = false;
   applyBoundaryValues();
   std::copy(m_u.begin(), m_u.end(), m_u_old.begin());
   std::copy(m_v.begin(), m_v.end(), m_v_old.begin());
@@ -517,7 +533,11 @@ StepReport GasSolver::advance(double dt) {
   m_assembly_current = m_assembly_current && report.converged;
   if (!report.converged) refreshDerived();  // converged: |S| and μ_eff are already those of the final field
   checkFinite();
-  std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
+  if (m_porosity_set) {  // otherwise ε_old already equals ε (copied at the end of an earlier step)
+    std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
+    m_face_porosity_stale = true;
+    m_porosity_set = false;
+  }
   m_time += dt;
   ++m_step;
   report.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();

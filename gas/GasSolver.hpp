@@ -168,6 +168,8 @@ class GasSolver {
   // m_assembly_dt (the convergence check that ended the last step assembled them), so the
   // next step's predictor needs only its new time term.
   bool m_assembly_current = false;
+  bool m_porosity_set = false;         // setPorosity() since the last step: ε_old changes at its end
+  bool m_face_porosity_stale = false;  // ε_old changed: face porosities to recompute
   double m_assembly_dt = -1.0;
   double m_coefficients_dt = -1.0;
 
