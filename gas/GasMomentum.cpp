@@ -187,6 +187,9 @@ void GasSolver::assembleUWith(double dt) {
     const std::size_t rc = static_cast<std::size_t>(nx) * j;
     const FaceLine x = xl, n = nl, s = sl;  // by value: the CV loop keeps them in registers
     if (px) cv(0, j, rc + nx - 1, rc, x, n, s, north_inside, south_inside);
+    // The CV loop writes only the coefficient arrays at P and reads none of them: no dependence
+    // between iterations, which GCC cannot prove through the many pointers (so it is told).
+#pragma GCC ivdep
     for (int i = std::max(lo, 1); i < hi; ++i) cv(i, j, rc + i - 1, rc + i, x, n, s, north_inside, south_inside);
   };
   yFaces(0, nl);  // becomes the south line of row 0
@@ -294,6 +297,7 @@ void GasSolver::assembleVWith(double dt) {
       return;
     }
     cv(0, j, rb, ra, x, n, s, outlet_face, inside, side);
+#pragma GCC ivdep  // as in assembleUWith: iterations independent
     for (int i = 1; i < nx - 1; ++i) cv(i, j, rb, ra, x, n, s, outlet_face, inside, inside);
     cv(nx - 1, j, rb, ra, x, n, s, outlet_face, side, inside);
   };
@@ -314,8 +318,12 @@ void GasSolver::assembleVWith(double dt) {
 // field, ε, β and s do not): reads the stored b_rest, writes b of both components.
 void GasSolver::refreshTimeTerm(double dt) {
   const double kt = m_params.density * m_vol / dt;
-  for (std::size_t P = 0; P < m_u.size(); ++P) m_cu.b[P] = kt * m_eps_u_old[P] * m_u_old[P] + m_cu.rest[P];
-  for (std::size_t P = 0; P < m_v.size(); ++P) m_cv.b[P] = kt * m_eps_v_old[P] * m_v_old[P] + m_cv.rest[P];
+  const auto refresh = [kt](std::size_t n, const double* e_old, const double* phi_old, const double* rest, double* b) {
+#pragma GCC ivdep  // b is written only, and overlaps nothing read
+    for (std::size_t P = 0; P < n; ++P) b[P] = kt * e_old[P] * phi_old[P] + rest[P];
+  };
+  refresh(m_u.size(), m_eps_u_old.data(), m_u_old.data(), m_cu.rest.data(), m_cu.b.data());
+  refresh(m_v.size(), m_eps_v_old.data(), m_v_old.data(), m_cv.rest.data(), m_cv.b.data());
 }
 
 // ---------------------------------------------------------------------------------------

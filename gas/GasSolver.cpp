@@ -268,11 +268,14 @@ void GasSolver::applyBoundaryValues() {
 // Mass fluxes ρ ε_f u_f A through every face (kg/s), from the current velocities.
 void GasSolver::computeFluxes() {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  const double rho = m_params.density;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i) m_gx[iu(i, j)] = rho * epsU(i, j) * m_u[iu(i, j)] * m_ax;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) m_gy[iv(i, j)] = rho * epsV(i, j) * m_v[iv(i, j)] * m_ay;
+  const double rho = m_params.density, ax = m_ax, ay = m_ay;
+  const double *eu = m_eps_u.data(), *u = m_u.data(), *ev = m_eps_v.data(), *v = m_v.data();
+  double *gx = m_gx.data(), *gy = m_gy.data();
+  const std::size_t nu = static_cast<std::size_t>(nx + 1) * ny, nv = static_cast<std::size_t>(nx) * (ny + 1);
+#pragma GCC ivdep  // gx, gy are written only, and overlap nothing read
+  for (std::size_t f = 0; f < nu; ++f) gx[f] = rho * eu[f] * u[f] * ax;
+#pragma GCC ivdep
+  for (std::size_t f = 0; f < nv; ++f) gy[f] = rho * ev[f] * v[f] * ay;
 }
 
 void GasSolver::refreshDerived() {
@@ -294,15 +297,22 @@ void GasSolver::updateViscosity() {
       m_dvdx[i + sc * j] = (vAt(i, j) - vAt(i - 1, j)) / dx;
     }
   }
+  // Row pointers (the per-row loops then vectorise: GCC is told that the rows written, |S| and
+  // μ, do not overlap the rows read).
   for (int j = 0; j < ny; ++j) {
+    const double *u = m_u.data() + iu(0, j), *vs = m_v.data() + iv(0, j), *vn = vs + nx;
+    const double *dudy = m_dudy.data() + sc * j, *dvdx = m_dvdx.data() + sc * j;
+    double *strain = m_strain.data() + ic(0, j), *mu = m_mu.data() + ic(0, j);
+    const double mu_lam = m_params.viscosity;
+#pragma GCC ivdep
     for (int i = 0; i < nx; ++i) {
-      const std::size_t k = i + sc * j;
-      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
-      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
-      const double sxy = 0.125 * (m_dudy[k] + m_dvdx[k] + m_dudy[k + 1] + m_dvdx[k + 1] + m_dudy[k + sc] +
-                                  m_dvdx[k + sc] + m_dudy[k + sc + 1] + m_dvdx[k + sc + 1]);
-      m_strain[ic(i, j)] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
-      m_mu[ic(i, j)] = m_params.viscosity;
+      const std::size_t k = i;
+      const double sxx = (u[i + 1] - u[i]) / dx;
+      const double syy = (vn[i] - vs[i]) / dy;
+      const double sxy = 0.125 * (dudy[k] + dvdx[k] + dudy[k + 1] + dvdx[k + 1] + dudy[k + sc] + dvdx[k + sc] +
+                                  dudy[k + sc + 1] + dvdx[k + sc + 1]);
+      strain[i] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
+      mu[i] = mu_lam;
     }
   }
   m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);  // seed 000 Eq. (5)
@@ -328,13 +338,15 @@ void GasSolver::updateViscosity() {
   }
   // the parts of ε τ_xx and ε τ_yy not treated implicitly: ε μ (∂u/∂x − ⅔ ∇·u), ε μ (∂v/∂y − ⅔ ∇·u)
   for (int j = 0; j < ny; ++j) {
+    const double *u = m_u.data() + iu(0, j), *vs = m_v.data() + iv(0, j), *vn = vs + nx, *em = m_em.data() + ic(0, j);
+    double *tx = m_tx.data() + ic(0, j), *ty = m_ty.data() + ic(0, j);
+#pragma GCC ivdep
     for (int i = 0; i < nx; ++i) {
-      const std::size_t c = ic(i, j);
-      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
-      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
+      const double sxx = (u[i + 1] - u[i]) / dx;
+      const double syy = (vn[i] - vs[i]) / dy;
       const double div = sxx + syy;
-      m_tx[c] = m_em[c] * (sxx - 2.0 / 3.0 * div);
-      m_ty[c] = m_em[c] * (syy - 2.0 / 3.0 * div);
+      tx[i] = em[i] * (sxx - 2.0 / 3.0 * div);
+      ty[i] = em[i] * (syy - 2.0 / 3.0 * div);
     }
   }
 }
@@ -436,8 +448,9 @@ double GasSolver::referenceVelocity(double dt) const {
   for (double x : m_v) u_ref = std::max(u_ref, std::abs(x));
   for (const auto* b : {&m_bc.left, &m_bc.right, &m_bc.bottom, &m_bc.top}) u_ref = std::max(u_ref, std::abs(b->wall_velocity));
   // the velocity that carries the gas displaced by a porosity change through one face
-  double deps = 0.0;
-  for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
+  double deps = 0.0;  // ε = ε_old unless setPorosity() was called since the last step
+  if (m_porosity_set)
+    for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
   u_ref = std::max(u_ref, deps * m_vol / (dt * std::min(m_ax, m_ay)));
   double s_max = 0.0;
   for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
@@ -460,10 +473,15 @@ void GasSolver::throwDiverged(const std::string& what) const {
 }
 
 void GasSolver::checkFinite() const {
-  double poison = 0.0;  // non-finite iff some value is (see massImbalance)
-  for (const auto* a : {&m_u, &m_v, &m_p})
-    for (double x : *a) poison += 0.0 * x;
-  if (std::isfinite(poison)) return;
+  double poison[4] = {0.0, 0.0, 0.0, 0.0};  // non-finite iff some value is (see massImbalance)
+  for (const auto* a : {&m_u, &m_v, &m_p}) {  // four sums: independent additions overlap
+    const std::size_t n = a->size();
+    std::size_t k = 0;
+    for (; k + 4 <= n; k += 4)
+      for (int l = 0; l < 4; ++l) poison[l] += 0.0 * (*a)[k + l];
+    for (; k < n; ++k) poison[0] += 0.0 * (*a)[k];
+  }
+  if (std::isfinite(poison[0] + poison[1] + poison[2] + poison[3])) return;
   for (int j = 0; j < m_grid.ny; ++j) {
     for (int i = 0; i < m_grid.nx; ++i) {
       if (!std::isfinite(m_u[iu(i, j)]) || !std::isfinite(m_v[iv(i, j)]) || !std::isfinite(m_p[ic(i, j)])) {
