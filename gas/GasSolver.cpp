@@ -17,6 +17,16 @@ using core::BoundaryKind;
 using detail::Tangential;
 using detail::tangential;
 
+// max |a_k|; four running maxima so that the comparisons overlap (max is exact in any order).
+double maxAbs(const std::vector<double>& a) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= a.size(); k += 4)
+    for (int l = 0; l < 4; ++l) m[l] = std::max(m[l], std::abs(a[k + l]));
+  for (; k < a.size(); ++k) m[0] = std::max(m[0], std::abs(a[k]));
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 }  // namespace
 
 void GasSolver::Coefficients::resize(std::size_t n) {
@@ -149,6 +159,8 @@ void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<co
   std::copy(beta.begin(), beta.end(), m_beta.begin());
   std::copy(source_x.begin(), source_x.end(), m_sx.begin());
   std::copy(source_y.begin(), source_y.end(), m_sy.begin());
+  m_source_max = 0.0;  // max |s_x| + |s_y|, for the reference velocity
+  for (std::size_t c = 0; c < m_sx.size(); ++c) m_source_max = std::max(m_source_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
   if (beta_changed) m_coefficients_dirty = true;
 }
 
@@ -443,19 +455,16 @@ void GasSolver::correct() {
 // velocity a porosity change drives, or what the body forces produce in one step from rest
 // (so a quiescent start has a finite scale).
 double GasSolver::referenceVelocity(double dt) const {
-  double u_ref = 0.0;
-  for (double x : m_u) u_ref = std::max(u_ref, std::abs(x));
-  for (double x : m_v) u_ref = std::max(u_ref, std::abs(x));
+  double u_ref = std::max(maxAbs(m_u), maxAbs(m_v));
   for (const auto* b : {&m_bc.left, &m_bc.right, &m_bc.bottom, &m_bc.top}) u_ref = std::max(u_ref, std::abs(b->wall_velocity));
   // the velocity that carries the gas displaced by a porosity change through one face
   double deps = 0.0;  // ε = ε_old unless setPorosity() was called since the last step
   if (m_porosity_set)
     for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
   u_ref = std::max(u_ref, deps * m_vol / (dt * std::min(m_ax, m_ay)));
-  double s_max = 0.0;
-  for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
   const double rho = m_params.density;
-  const double force = std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + s_max;
+  const double force =
+      std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + m_source_max;
   return std::max({u_ref, force * dt / rho, 1e-30});
 }
 

@@ -175,6 +175,7 @@ class GasSolver {
 
   std::vector<double> m_u, m_v, m_p, m_eps, m_eps_old, m_u_old, m_v_old;
   std::vector<double> m_mu, m_strain, m_beta, m_sx, m_sy;
+  double m_source_max = 0.0;  // max over cells of |s_x| + |s_y|, N/m^3
   std::vector<double> m_em, m_corner_em;  // ε μ per cell and per cell corner ((nx+1)*(ny+1))
   std::vector<double> m_dudy, m_dvdx;     // shear derivatives at the corners
   std::vector<double> m_tx, m_ty;         // explicit parts of ε τ_xx, ε τ_yy per cell
