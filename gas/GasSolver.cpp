@@ -17,10 +17,20 @@ using core::BoundaryKind;
 using detail::Tangential;
 using detail::tangential;
 
+// max |a_k|; four running maxima so that the comparisons overlap (max is exact in any order).
+double maxAbs(const std::vector<double>& a) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= a.size(); k += 4)
+    for (int l = 0; l < 4; ++l) m[l] = std::max(m[l], std::abs(a[k + l]));
+  for (; k < a.size(); ++k) m[0] = std::max(m[0], std::abs(a[k]));
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 }  // namespace
 
 void GasSolver::Coefficients::resize(std::size_t n) {
-  for (auto* a : {&ap, &ae, &aw, &an, &as, &b}) a->assign(n, 0.0);
+  for (auto* a : {&ap, &ae, &aw, &an, &as, &b, &rest}) a->assign(n, 0.0);
 }
 
 GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const GasParams& params)
@@ -65,7 +75,8 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   for (auto* a : {&m_dudy, &m_dvdx, &m_qx, &m_qy}) a->assign(ncorner, 0.0);
   m_tx.assign(nc, 0.0);
   m_ty.assign(nc, 0.0);
-  m_dc_row.assign(static_cast<std::size_t>(nx) + 1, 0.0);
+  m_line_stride = static_cast<std::size_t>(nx) + 2;
+  m_lines.assign(9 * m_line_stride, 0.0);
   m_eps_u.assign(nu, 1.0);
   m_eps_u_old.assign(nu, 1.0);
   m_eps_v.assign(nv, 1.0);
@@ -128,7 +139,9 @@ void GasSolver::setPorosity(std::span<const double> eps_g) {
   std::copy(eps_g.begin(), eps_g.end(), m_eps.begin());
   if (m_step == 0) std::copy(eps_g.begin(), eps_g.end(), m_eps_old.begin());  // the initial field
   updateFacePorosity();
+  m_porosity_set = true;
   m_coefficients_dirty = true;
+  m_assembly_current = false;
 }
 
 void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<const double> source_x,
@@ -136,14 +149,18 @@ void GasSolver::setInterphaseCoupling(std::span<const double> beta, std::span<co
   if (beta.size() != m_beta.size() || source_x.size() != m_sx.size() || source_y.size() != m_sy.size()) {
     throw std::invalid_argument("GasSolver::setInterphaseCoupling: arrays must have nx*ny entries");
   }
-  bool beta_changed = false;
+  bool beta_changed = false, source_changed = false;
   for (std::size_t c = 0; c < beta.size(); ++c) {
     if (!(beta[c] >= 0.0)) throw std::invalid_argument("GasSolver::setInterphaseCoupling: beta must be >= 0");
     beta_changed = beta_changed || beta[c] != m_beta[c];
+    source_changed = source_changed || source_x[c] != m_sx[c] || source_y[c] != m_sy[c];
   }
+  if (beta_changed || source_changed) m_assembly_current = false;
   std::copy(beta.begin(), beta.end(), m_beta.begin());
   std::copy(source_x.begin(), source_x.end(), m_sx.begin());
   std::copy(source_y.begin(), source_y.end(), m_sy.begin());
+  m_source_max = 0.0;  // max |s_x| + |s_y|, for the reference velocity
+  for (std::size_t c = 0; c < m_sx.size(); ++c) m_source_max = std::max(m_source_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
   if (beta_changed) m_coefficients_dirty = true;
 }
 
@@ -263,11 +280,14 @@ void GasSolver::applyBoundaryValues() {
 // Mass fluxes ρ ε_f u_f A through every face (kg/s), from the current velocities.
 void GasSolver::computeFluxes() {
   const int nx = m_grid.nx, ny = m_grid.ny;
-  const double rho = m_params.density;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i) m_gx[iu(i, j)] = rho * epsU(i, j) * m_u[iu(i, j)] * m_ax;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) m_gy[iv(i, j)] = rho * epsV(i, j) * m_v[iv(i, j)] * m_ay;
+  const double rho = m_params.density, ax = m_ax, ay = m_ay;
+  const double *eu = m_eps_u.data(), *u = m_u.data(), *ev = m_eps_v.data(), *v = m_v.data();
+  double *gx = m_gx.data(), *gy = m_gy.data();
+  const std::size_t nu = static_cast<std::size_t>(nx + 1) * ny, nv = static_cast<std::size_t>(nx) * (ny + 1);
+#pragma GCC ivdep  // gx, gy are written only, and overlap nothing read
+  for (std::size_t f = 0; f < nu; ++f) gx[f] = rho * eu[f] * u[f] * ax;
+#pragma GCC ivdep
+  for (std::size_t f = 0; f < nv; ++f) gy[f] = rho * ev[f] * v[f] * ay;
 }
 
 void GasSolver::refreshDerived() {
@@ -289,44 +309,56 @@ void GasSolver::updateViscosity() {
       m_dvdx[i + sc * j] = (vAt(i, j) - vAt(i - 1, j)) / dx;
     }
   }
+  // Row pointers (the per-row loops then vectorise: GCC is told that the rows written, |S| and
+  // μ, do not overlap the rows read).
   for (int j = 0; j < ny; ++j) {
+    const double *u = m_u.data() + iu(0, j), *vs = m_v.data() + iv(0, j), *vn = vs + nx;
+    const double *dudy = m_dudy.data() + sc * j, *dvdx = m_dvdx.data() + sc * j;
+    double *strain = m_strain.data() + ic(0, j), *mu = m_mu.data() + ic(0, j);
+    const double mu_lam = m_params.viscosity;
+#pragma GCC ivdep
     for (int i = 0; i < nx; ++i) {
-      const std::size_t k = i + sc * j;
-      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
-      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
-      const double sxy = 0.125 * (m_dudy[k] + m_dvdx[k] + m_dudy[k + 1] + m_dvdx[k + 1] + m_dudy[k + sc] +
-                                  m_dvdx[k + sc] + m_dudy[k + sc + 1] + m_dvdx[k + sc + 1]);
-      m_strain[ic(i, j)] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
-      m_mu[ic(i, j)] = m_params.viscosity;
+      const std::size_t k = i;
+      const double sxx = (u[i + 1] - u[i]) / dx;
+      const double syy = (vn[i] - vs[i]) / dy;
+      const double sxy = 0.125 * (dudy[k] + dvdx[k] + dudy[k + 1] + dvdx[k + 1] + dudy[k + sc] + dvdx[k + sc] +
+                                  dudy[k + sc + 1] + dvdx[k + sc + 1]);
+      strain[i] = std::sqrt(2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy));
+      mu[i] = mu_lam;
     }
   }
   m_subgrid->addEddyViscosity(m_strain, m_params.density, std::sqrt(dx * dy), m_mu);  // seed 000 Eq. (5)
   // ε μ per cell and at the corners (mean of the up to four cells touching the corner).
   for (std::size_t c = 0; c < m_mu.size(); ++c) m_em[c] = m_eps[c] * m_mu[c];
+  // Columns i0 = i - 1, i1 = i of the corner's cells, wrapped (periodic) or clamped (walls):
+  // only the two end corners of a row differ from that, so they are set apart from the loop.
+  const int first_i0 = m_periodic_x ? nx - 1 : 0, last_i1 = m_periodic_x ? 0 : nx - 1;
   for (int j = 0; j <= ny; ++j) {
     int j0 = j - 1, j1 = j;
     if (m_periodic_y) { j0 = wrapY(j0); j1 = wrapY(j1); }
     else { j0 = std::max(j0, 0); j1 = std::min(j1, ny - 1); }
-    for (int i = 0; i <= nx; ++i) {
-      int i0 = i - 1, i1 = i;
-      if (m_periodic_x) { i0 = wrapX(i0); i1 = wrapX(i1); }
-      else { i0 = std::max(i0, 0); i1 = std::min(i1, nx - 1); }
-      const std::size_t k = i + sc * j;
-      m_corner_em[k] = 0.25 * (m_em[ic(i0, j0)] + m_em[ic(i1, j0)] + m_em[ic(i0, j1)] + m_em[ic(i1, j1)]);
-      // the parts of ε τ_xy (seed 000 Eq. 4) not treated implicitly by each component
-      m_qx[k] = m_corner_em[k] * m_dvdx[k];
-      m_qy[k] = m_corner_em[k] * m_dudy[k];
-    }
+    const double *e0 = m_em.data() + ic(0, j0), *e1 = m_em.data() + ic(0, j1);
+    double* ce = m_corner_em.data() + sc * j;
+    ce[0] = 0.25 * (e0[first_i0] + e0[0] + e1[first_i0] + e1[0]);
+    for (int i = 1; i < nx; ++i) ce[i] = 0.25 * (e0[i - 1] + e0[i] + e1[i - 1] + e1[i]);
+    ce[nx] = 0.25 * (e0[nx - 1] + e0[last_i1] + e1[nx - 1] + e1[last_i1]);
+  }
+  // the parts of ε τ_xy (seed 000 Eq. 4) not treated implicitly by each component
+  for (std::size_t k = 0; k < m_corner_em.size(); ++k) {
+    m_qx[k] = m_corner_em[k] * m_dvdx[k];
+    m_qy[k] = m_corner_em[k] * m_dudy[k];
   }
   // the parts of ε τ_xx and ε τ_yy not treated implicitly: ε μ (∂u/∂x − ⅔ ∇·u), ε μ (∂v/∂y − ⅔ ∇·u)
   for (int j = 0; j < ny; ++j) {
+    const double *u = m_u.data() + iu(0, j), *vs = m_v.data() + iv(0, j), *vn = vs + nx, *em = m_em.data() + ic(0, j);
+    double *tx = m_tx.data() + ic(0, j), *ty = m_ty.data() + ic(0, j);
+#pragma GCC ivdep
     for (int i = 0; i < nx; ++i) {
-      const std::size_t c = ic(i, j);
-      const double sxx = (m_u[iu(i + 1, j)] - m_u[iu(i, j)]) / dx;
-      const double syy = (m_v[iv(i, j + 1)] - m_v[iv(i, j)]) / dy;
+      const double sxx = (u[i + 1] - u[i]) / dx;
+      const double syy = (vn[i] - vs[i]) / dy;
       const double div = sxx + syy;
-      m_tx[c] = m_em[c] * (sxx - 2.0 / 3.0 * div);
-      m_ty[c] = m_em[c] * (syy - 2.0 / 3.0 * div);
+      tx[i] = em[i] * (sxx - 2.0 / 3.0 * div);
+      ty[i] = em[i] * (syy - 2.0 / 3.0 * div);
     }
   }
 }
@@ -370,22 +402,32 @@ void GasSolver::updatePressureSystem(double dt) {
 // Pressure correction.
 
 // rhs_c = −(ρ V (ε − ε_old)/Δt + Σ outflow), seed 000 Eq. (1) per cell; returns max |imbalance|.
+// A non-finite imbalance anywhere makes `poison` non-finite (0 · ±inf and 0 · NaN are NaN), so
+// the loop needs no per-cell test; the cell is looked up only on that error path.
 double GasSolver::massImbalance(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double k = m_params.density * m_vol / dt;
-  double worst = 0.0;
+  double worst = 0.0, poison = 0.0;
   for (int j = 0; j < ny; ++j) {
+    const double *gx = m_gx.data() + iu(0, j), *gs = m_gy.data() + iv(0, j), *gn = gs + nx;
+    const double *e = m_eps.data() + ic(0, j), *e_old = m_eps_old.data() + ic(0, j);
+    double* rhs = m_rhs.data() + ic(0, j);
     for (int i = 0; i < nx; ++i) {
-      const std::size_t c = ic(i, j);
-      const double m = k * (m_eps[c] - m_eps_old[c]) + m_gx[iu(i + 1, j)] - m_gx[iu(i, j)] + m_gy[iv(i, j + 1)] -
-                       m_gy[iv(i, j)];
-      m_rhs[c] = -m;
+      const double m = k * (e[i] - e_old[i]) + gx[i + 1] - gx[i] + gn[i] - gs[i];
+      rhs[i] = -m;
       worst = std::max(worst, std::abs(m));
-      if (!std::isfinite(m)) {
-        std::ostringstream msg;
-        msg << "gas solver diverged: non-finite mass imbalance in cell (" << i << ", " << j << ") at step "
-            << m_step + 1;
-        throw std::runtime_error(msg.str());
+      poison += 0.0 * m;
+    }
+  }
+  if (!std::isfinite(poison)) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        if (!std::isfinite(m_rhs[ic(i, j)])) {
+          std::ostringstream msg;
+          msg << "gas solver diverged: non-finite mass imbalance in cell (" << i << ", " << j << ") at step "
+              << m_step + 1;
+          throw std::runtime_error(msg.str());
+        }
       }
     }
   }
@@ -413,18 +455,16 @@ void GasSolver::correct() {
 // velocity a porosity change drives, or what the body forces produce in one step from rest
 // (so a quiescent start has a finite scale).
 double GasSolver::referenceVelocity(double dt) const {
-  double u_ref = 0.0;
-  for (double x : m_u) u_ref = std::max(u_ref, std::abs(x));
-  for (double x : m_v) u_ref = std::max(u_ref, std::abs(x));
+  double u_ref = std::max(maxAbs(m_u), maxAbs(m_v));
   for (const auto* b : {&m_bc.left, &m_bc.right, &m_bc.bottom, &m_bc.top}) u_ref = std::max(u_ref, std::abs(b->wall_velocity));
   // the velocity that carries the gas displaced by a porosity change through one face
-  double deps = 0.0;
-  for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
+  double deps = 0.0;  // ε = ε_old unless setPorosity() was called since the last step
+  if (m_porosity_set)
+    for (std::size_t c = 0; c < m_eps.size(); ++c) deps = std::max(deps, std::abs(m_eps[c] - m_eps_old[c]));
   u_ref = std::max(u_ref, deps * m_vol / (dt * std::min(m_ax, m_ay)));
-  double s_max = 0.0;
-  for (std::size_t c = 0; c < m_sx.size(); ++c) s_max = std::max(s_max, std::abs(m_sx[c]) + std::abs(m_sy[c]));
   const double rho = m_params.density;
-  const double force = std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + s_max;
+  const double force =
+      std::abs(m_params.gravity) * rho + std::hypot(m_params.body_force_x, m_params.body_force_y) + m_source_max;
   return std::max({u_ref, force * dt / rho, 1e-30});
 }
 
@@ -442,6 +482,15 @@ void GasSolver::throwDiverged(const std::string& what) const {
 }
 
 void GasSolver::checkFinite() const {
+  double poison[4] = {0.0, 0.0, 0.0, 0.0};  // non-finite iff some value is (see massImbalance)
+  for (const auto* a : {&m_u, &m_v, &m_p}) {  // four sums: independent additions overlap
+    const std::size_t n = a->size();
+    std::size_t k = 0;
+    for (; k + 4 <= n; k += 4)
+      for (int l = 0; l < 4; ++l) poison[l] += 0.0 * (*a)[k + l];
+    for (; k < n; ++k) poison[0] += 0.0 * (*a)[k];
+  }
+  if (std::isfinite(poison[0] + poison[1] + poison[2] + poison[3])) return;
   for (int j = 0; j < m_grid.ny; ++j) {
     for (int i = 0; i < m_grid.nx; ++i) {
       if (!std::isfinite(m_u[iu(i, j)]) || !std::isfinite(m_v[iv(i, j)]) || !std::isfinite(m_p[ic(i, j)])) {
@@ -458,7 +507,8 @@ StepReport GasSolver::advance(double dt) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   StepReport report;
-  updateFacePorosity();
+  if (m_face_porosity_stale) updateFacePorosity();  // ε_old changed at the end of the last step
+  m_face_porosity_stale = false;
   applyBoundaryValues();
   std::copy(m_u.begin(), m_u.end(), m_u_old.begin());
   std::copy(m_v.begin(), m_v.end(), m_v_old.begin());
@@ -471,15 +521,24 @@ StepReport GasSolver::advance(double dt) {
   // Outer iterations. Iteration k ≥ 2 starts by testing the fixed point: if the corrected
   // field already satisfies the freshly assembled momentum equations (the continuity
   // equation it satisfies after every correction, to the pressure solver's tolerance), stop.
+  // The first predictor reuses the last step's convergence-check assembly when it is still
+  // that of the current state (same field, ε, β, s and Δt): only the u_old term is new.
   for (int k = 1; k <= m_params.solver.max_iterations; ++k) {
-    refreshDerived();
-    assembleU(dt);
-    assembleV(dt);
+    if (k == 1 && m_assembly_current && m_assembly_dt == dt) {
+      refreshTimeTerm(dt);
+    } else {
+      refreshDerived();
+      assembleU(dt);
+      assembleV(dt);
+    }
+    m_assembly_current = false;
     if (k > 1) {  // the first field is the previous step's: no point testing it
       report.momentum_residual = std::max(momentumResidualU(), momentumResidualV()) / u_ref;
       if (!std::isfinite(report.momentum_residual)) throwDiverged("non-finite momentum residual");
       if (report.momentum_residual <= m_params.solver.tolerance) {
         report.converged = true;
+        m_assembly_current = true;  // of the final field: the next step can start from it
+        m_assembly_dt = dt;
         break;
       }
     }
@@ -498,9 +557,14 @@ StepReport GasSolver::advance(double dt) {
   }
   report.residual = massImbalance(dt) / m_ref;  // after the last correction
   report.converged = report.converged && report.residual <= m_params.solver.tolerance;
+  m_assembly_current = m_assembly_current && report.converged;
   if (!report.converged) refreshDerived();  // converged: |S| and μ_eff are already those of the final field
   checkFinite();
-  std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
+  if (m_porosity_set) {  // otherwise ε_old already equals ε (copied at the end of an earlier step)
+    std::copy(m_eps.begin(), m_eps.end(), m_eps_old.begin());
+    m_face_porosity_stale = true;
+    m_porosity_set = false;
+  }
   m_time += dt;
   ++m_step;
   report.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -566,6 +630,7 @@ void GasSolver::setState(std::span<const double> u, std::span<const double> v, s
   std::copy(u.begin(), u.end(), m_u.begin());
   std::copy(v.begin(), v.end(), m_v.begin());
   std::copy(p.begin(), p.end(), m_p.begin());
+  m_assembly_current = false;
   applyBoundaryValues();
   computeFluxes();
   refreshDerived();
