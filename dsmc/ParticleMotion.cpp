@@ -36,6 +36,25 @@ Eigen::Vector2d DragExchange::totalPressure() const {
   return t;
 }
 
+void DragExchange::gasCoupling(double cell_volume, std::span<double> beta, std::span<double> s_x,
+                               std::span<double> s_y, bool implicit) const {
+  const std::size_t cells = impulse_x.size();
+  if (beta.size() != cells || s_x.size() != cells || s_y.size() != cells)
+    throw std::invalid_argument("interphaseCoupling: one value per cell");
+  const double inv = time > 0.0 ? 1.0 / (cell_volume * time) : 0.0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (implicit) {
+      beta[c] = coefficient[c] * inv;
+      s_x[c] = coefficient_u[c] * inv;
+      s_y[c] = coefficient_v[c] * inv;
+    } else {
+      beta[c] = 0.0;
+      s_x[c] = -impulse_x[c] * inv;  // Newton's third law, seed 000 Eq. (3)
+      s_y[c] = -impulse_y[c] * inv;
+    }
+  }
+}
+
 namespace {
 
 /// phi1(z) and phi2(z) (see ParticleMotion.hpp), branch-free so the parcel loop vectorises.

@@ -37,6 +37,11 @@ struct DragExchange {
   Eigen::Vector2d total() const;
   /// Total impulse of the pressure-gradient force on the parcels, N s.
   Eigen::Vector2d totalPressure() const;
+  /// Force per unit volume on the gas, f = s - beta u_g, per cell of volume cell_volume
+  /// (seed 000 Eq. 3). Explicit (beta = 0): s = -sum W J / (V t), minus what the particles
+  /// received. Implicit: beta = sum W D / V, s = sum W D v / V, time-averaged over t.
+  void gasCoupling(double cell_volume, std::span<double> beta, std::span<double> s_x, std::span<double> s_y,
+                   bool implicit) const;
 };
 
 /// phi1(z) = (1 - e^-z)/z and phi2(z) = (z - 1 + e^-z)/z^2, accurate for all z >= 0.

@@ -115,22 +115,7 @@ void ParticlePhase::porosity(std::span<double> eps_g) const { computePorosity(m_
 
 void ParticlePhase::interphaseCoupling(std::span<double> beta, std::span<double> s_x, std::span<double> s_y,
                                        bool implicit) const {
-  const std::size_t cells = m_setup.grid.cells();
-  if (beta.size() != cells || s_x.size() != cells || s_y.size() != cells)
-    throw std::invalid_argument("interphaseCoupling: one value per cell");
-  const double t = m_exchange.time;
-  const double inv = t > 0.0 ? 1.0 / (m_setup.grid.cellVolume() * t) : 0.0;
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (implicit) {
-      beta[c] = m_exchange.coefficient[c] * inv;
-      s_x[c] = m_exchange.coefficient_u[c] * inv;
-      s_y[c] = m_exchange.coefficient_v[c] * inv;
-    } else {
-      beta[c] = 0.0;
-      s_x[c] = -m_exchange.impulse_x[c] * inv;  // Newton's third law, seed 000 Eq. (3)
-      s_y[c] = -m_exchange.impulse_y[c] * inv;
-    }
-  }
+  m_exchange.gasCoupling(m_setup.grid.cellVolume(), beta, s_x, s_y, implicit);
 }
 
 Eigen::Vector3d ParticlePhase::momentum() const {
