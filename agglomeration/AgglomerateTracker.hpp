@@ -17,6 +17,7 @@
 /// rebuilds it from the bond lists in O(B alpha(N)).
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -93,9 +94,14 @@ class AgglomerateTracker {
   /// ids[offsets[a] .. offsets[a+1]), members ascending, agglomerates by smallest id, so the
   /// order is independent of the history of the bond graph. Buffers are reused.
   void agglomerates(std::vector<ParcelId>& ids, std::vector<std::size_t>& offsets) const;
-  /// Rule 4: breaks every bond (a, b) for which stretched(a, b) is true; returns how many.
-  template <class Stretched>
-  std::size_t breakBondsIf(Stretched&& stretched);
+  using Point = std::array<double, 2>;
+  /// Rule 4: breaks every bond whose ends, placed at position_of(id) (called once per parcel),
+  /// satisfy stretched(p, q) (called once per bond, either order); returns how many. Positions
+  /// are gathered per slot first, so a bond costs one memory access instead of a lookup per
+  /// end. The check runs on OpenMP threads and the removal serially in slot order, so the
+  /// outcome does not depend on the thread count.
+  template <class PositionOf, class Stretched>
+  std::size_t breakBondsIf(PositionOf&& position_of, Stretched&& stretched);
   /// Every bond once, as (smaller id, larger id), sorted (for checkpoints: bond() them again).
   std::vector<std::pair<ParcelId, ParcelId>> bonds() const;
 
@@ -122,17 +128,35 @@ class AgglomerateTracker {
   mutable std::vector<ParcelId> m_min_id;     ///< smallest member id at roots
   mutable bool m_stale = false;
   mutable std::vector<std::pair<ParcelId, ParcelId>> m_scratch;  ///< (root min id, id) for agglomerates()
+  std::vector<Point> m_point;           ///< per slot, scratch of breakBondsIf
+  std::vector<std::uint8_t> m_flagged;  ///< per slot: has a stretched bond (breakBondsIf)
 };
 
-template <class Stretched>
-std::size_t AgglomerateTracker::breakBondsIf(Stretched&& stretched) {
+template <class PositionOf, class Stretched>
+std::size_t AgglomerateTracker::breakBondsIf(PositionOf&& position_of, Stretched&& stretched) {
+  const auto slots = static_cast<std::int64_t>(m_bonds.size());
+  m_point.resize(m_bonds.size());
+  m_flagged.assign(m_bonds.size(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < slots; ++s)
+    if (m_live[s]) m_point[s] = position_of(m_id[s]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < slots; ++s) {
+    if (!m_live[s]) continue;
+    for (const Slot t : m_bonds[s]) {
+      if (static_cast<Slot>(s) < t && stretched(m_point[s], m_point[t])) {
+        m_flagged[s] = 1;
+        break;
+      }
+    }
+  }
   std::size_t broken = 0;
   for (Slot s = 0; s < m_bonds.size(); ++s) {
-    if (!m_live[s]) continue;
+    if (!m_flagged[s]) continue;
     auto& list = m_bonds[s];
     for (std::size_t k = 0; k < list.size();) {
       const Slot t = list[k];
-      if (s < t && stretched(m_id[s], m_id[t])) {
+      if (s < t && stretched(m_point[s], m_point[t])) {
         auto& other = m_bonds[t];
         other.erase(std::find(other.begin(), other.end(), s));
         list[k] = list.back();  // order of a bond list does not matter

@@ -56,6 +56,7 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
     h5::setAttribute(root, "gas_steps", static_cast<std::int64_t>(m_gas_steps));
     h5::setAttribute(root, "particle_steps", static_cast<std::int64_t>(particles.stepIndex()));
     h5::setAttribute(root, "parcel_steps", m_parcel_steps);
+    h5::setAttribute(root, "wall_time", wallTime());
     h5::setAttribute(root, "series_frames", static_cast<std::int64_t>(written.series));
     h5::setAttribute(root, "field_frames", static_cast<std::int64_t>(written.fields));
     h5::setAttribute(root, "parcel_frames", static_cast<std::int64_t>(written.parcels));
@@ -144,6 +145,8 @@ core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
                                  m_time, m_gas_steps, m_time / static_cast<double>(m_gas_steps), dt));
   }
   m_parcel_steps = h5::numberAttribute(root, ".", "parcel_steps");
+  // Older checkpoints have no wall time: the total then counts from this restart.
+  m_wall_before = h5::hasAttribute(root, ".", "wall_time") ? h5::numberAttribute(root, ".", "wall_time") : 0.0;
   m_solids_fraction_samples = h5::readArray(root, "solids_fraction_samples").data;
   if (tracker && h5::exists(root, "bonds/a")) {
     const auto a = h5::readArray(root, "bonds/a").data, b = h5::readArray(root, "bonds/b").data;

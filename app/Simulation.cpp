@@ -257,7 +257,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   const long parcels_every = rs.parcel_snapshot_interval > 0 ? stepsIn(rs.parcel_snapshot_interval, dt) : 0;
   const long checkpoint_every = rs.checkpoint_interval > 0 ? stepsIn(rs.checkpoint_interval, dt) : 0;
   if (!out.resumed()) declareOutputs(out);
-  const auto wall_start = std::chrono::steady_clock::now();
+  m_wall_start = std::chrono::steady_clock::now();
   auto sample = [&](long step) {
     if (step % series_every == 0) writeSeries(out);
     if (step % fields_every == 0) writeFields(out);
@@ -279,7 +279,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   if (!checkpoint.empty()) saveCheckpoint(checkpoint, out.written());
   RunTotals t;
   t.simulated_time = m_time;
-  t.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  t.wall_time = wallTime();
   t.gas_steps = m_gas_steps;
   t.particle_steps = m_particles->stepIndex();
   t.parcel_steps = m_parcel_steps;

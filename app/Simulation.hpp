@@ -11,6 +11,7 @@
 /// are handed to the gas, which then advances one implicit SIMPLEC step (Eqs. 1–5).
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -35,7 +36,7 @@ class BlowUp : public std::runtime_error {
 /// Headline numbers of a finished run (also written to summary.json).
 struct RunTotals {
   double simulated_time = 0.0;   ///< s
-  double wall_time = 0.0;        ///< s
+  double wall_time = 0.0;        ///< s, summed over the run's invocations (restarts included)
   std::uint64_t gas_steps = 0;
   std::uint64_t particle_steps = 0;
   double parcel_steps = 0.0;     ///< Σ parcels over particle steps
@@ -93,6 +94,11 @@ class Simulation {
   double m_time = 0.0;
   std::uint64_t m_gas_steps = 0;
   double m_parcel_steps = 0.0;
+  double m_wall_before = 0.0;  ///< wall seconds of the invocations before the last restart
+  std::chrono::steady_clock::time_point m_wall_start = std::chrono::steady_clock::now();
+  double wallTime() const {
+    return m_wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall_start).count();
+  }
   double m_max_speed = 0.0;  ///< runaway threshold, m/s
   std::vector<double> m_solids_fraction_samples;
 };

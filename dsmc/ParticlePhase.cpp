@@ -64,13 +64,18 @@ void ParticlePhase::breakStretchedBonds() {
   const core::Grid& g = m_setup.grid;
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
   const double limit2 = m_break_distance * m_break_distance;
-  m_tracker->breakBondsIf([&](agglomeration::ParcelId a, agglomeration::ParcelId b) {
-    const std::uint32_t i = m_index_of_id[static_cast<std::size_t>(a)], j = m_index_of_id[static_cast<std::size_t>(b)];
-    double dx = std::abs(x[i] - x[j]), dy = std::abs(y[i] - y[j]);
-    if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
-    if (py) dy = std::min(dy, g.height - dy);
-    return dx * dx + dy * dy > limit2;
-  });
+  using Point = agglomeration::AgglomerateTracker::Point;
+  m_tracker->breakBondsIf(
+      [&](agglomeration::ParcelId a) {
+        const std::uint32_t i = m_index_of_id[static_cast<std::size_t>(a)];
+        return Point{x[i], y[i]};
+      },
+      [&](const Point& p, const Point& q) {
+        double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
+        if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
+        if (py) dy = std::min(dy, g.height - dy);
+        return dx * dx + dy * dy > limit2;
+      });
 }
 
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }

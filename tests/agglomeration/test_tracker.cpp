@@ -183,16 +183,23 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   t.bond(1, 2);
   t.bond(2, 3);
   t.bond(3, 4);
-  const std::size_t broken = t.breakBondsIf([](ParcelId a, ParcelId b) { return a == 2 && b == 3; });
+  // Place parcel id at x = id, so the predicate sees the ids.
+  const auto at_id = [](ParcelId id) { return AgglomerateTracker::Point{static_cast<double>(id), 0.0}; };
+  using Point = AgglomerateTracker::Point;
+  const std::size_t broken = t.breakBondsIf(at_id, [](const Point& p, const Point& q) {
+    return std::min(p[0], q[0]) == 2.0 && std::max(p[0], q[0]) == 3.0;
+  });
   EXPECT_EQ(broken, 1u);
   EXPECT_EQ(t.bondCount(), 2u);
   EXPECT_EQ(t.agglomerateId(1), t.agglomerateId(2));
   EXPECT_EQ(t.agglomerateId(3), t.agglomerateId(4));
   EXPECT_NE(t.agglomerateId(2), t.agglomerateId(3));
   EXPECT_EQ(t.agglomerateSize(4), 2u);
-  // Every bond is offered once, as (smaller, larger).
+  // Every remaining bond is offered once (the removal pass re-checks only flagged parcels).
   std::vector<std::pair<ParcelId, ParcelId>> seen;
-  t.breakBondsIf([&](ParcelId a, ParcelId b) {
+  t.breakBondsIf(at_id, [&](const Point& p, const Point& q) {
+    const auto a = static_cast<ParcelId>(std::min(p[0], q[0])), b = static_cast<ParcelId>(std::max(p[0], q[0]));
+#pragma omp critical
     seen.emplace_back(a, b);
     return false;
   });

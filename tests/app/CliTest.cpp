@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/Hdf5.hpp"
 
 namespace fs = std::filesystem;
@@ -143,8 +145,11 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
   const fs::path part = fs::temp_directory_path() / "riser_restart_part";
   ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post").status, 0);
   ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() + " --overwrite --no-post --set run.end_time=9ms").status, 0);
+  const auto wall = [&] { return nlohmann::json::parse(std::ifstream(part / "summary.json"))["wall_time_s"].get<double>(); };
+  const double first_wall = wall();
   const auto r = runRiser("run --restart " + part.string() + " --no-post --set run.end_time=20ms");
   ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(wall(), first_wall);  // the wall time is the whole run's, not the last invocation's
   for (const char* group : {"time_series", "fields", "parcels/frame_2"}) {
     expectSameDatasets(full / "run.h5", part / "run.h5", group);
   }
