@@ -243,4 +243,37 @@ std::vector<std::pair<ParcelId, ParcelId>> AgglomerateTracker::bonds() const {
   return out;
 }
 
+void AgglomerateTracker::reorder(std::span<const ParcelId> ids) {
+  constexpr Slot NONE = ~Slot{0};
+  std::vector<Slot> new_of_old(m_id.size(), NONE), old_of_new;
+  old_of_new.reserve(m_index.size());
+  const auto take = [&](Slot old) {
+    if (new_of_old[old] != NONE) return;
+    new_of_old[old] = static_cast<Slot>(old_of_new.size());
+    old_of_new.push_back(old);
+  };
+  for (const ParcelId id : ids)
+    if (const Slot* s = findSlot(id)) take(*s);
+  for (Slot s = 0; s < m_id.size(); ++s)
+    if (m_live[s]) take(s);
+  const std::size_t n = old_of_new.size();
+  std::vector<ParcelId> id(n);
+  std::vector<std::vector<Slot>> bonds(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Slot old = old_of_new[k];
+    id[k] = m_id[old];
+    bonds[k].reserve(m_bonds[old].size());  // allocated in the new order: contiguous
+    for (const Slot t : m_bonds[old]) bonds[k].push_back(new_of_old[t]);
+  }
+  for (auto& [key, slot] : m_index) slot = new_of_old[slot];
+  m_id = std::move(id);
+  m_bonds = std::move(bonds);
+  m_live.assign(n, true);
+  m_free.clear();
+  m_parent.resize(n);
+  m_size.resize(n);
+  m_min_id.resize(n);
+  m_stale = true;
+}
+
 }  // namespace riser::agglomeration

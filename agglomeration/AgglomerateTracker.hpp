@@ -20,6 +20,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -96,12 +97,18 @@ class AgglomerateTracker {
   void agglomerates(std::vector<ParcelId>& ids, std::vector<std::size_t>& offsets) const;
   using Point = std::array<double, 2>;
   /// Rule 4: breaks every bond whose ends, placed at position_of(id) (called once per parcel),
-  /// satisfy stretched(p, q) (called once per bond, either order); returns how many. Positions
+  /// satisfy stretched(p, q), which must be symmetric (called from both ends); returns how
+  /// many. Positions
   /// are gathered per slot first, so a bond costs one memory access instead of a lookup per
   /// end. The check runs on OpenMP threads and the removal serially in slot order, so the
   /// outcome does not depend on the thread count.
   template <class PositionOf, class Stretched>
   std::size_t breakBondsIf(PositionOf&& position_of, Stretched&& stretched);
+  /// Renumbers the internal slots in the order of `ids` (tracked parcels missing from it go
+  /// last) and lays the bond lists out afresh in that order. Given the caller's storage order
+  /// (sorted by cell), bonded parcels, which are near each other in space, become near each
+  /// other in memory, which is what breakBondsIf's cost is made of. No result changes.
+  void reorder(std::span<const ParcelId> ids);
   /// Every bond once, as (smaller id, larger id), sorted (for checkpoints: bond() them again).
   std::vector<std::pair<ParcelId, ParcelId>> bonds() const;
 
@@ -143,12 +150,11 @@ std::size_t AgglomerateTracker::breakBondsIf(PositionOf&& position_of, Stretched
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < slots; ++s) {
     if (!m_live[s]) continue;
-    for (const Slot t : m_bonds[s]) {
-      if (static_cast<Slot>(s) < t && stretched(m_point[s], m_point[t])) {
-        m_flagged[s] = 1;
-        break;
-      }
-    }
+    // Both ends of a bond flag it, so no s < t test: that branch is a coin toss the CPU
+    // mispredicts, and it cost more than the distance check it saved.
+    bool any = false;
+    for (const Slot t : m_bonds[s]) any |= stretched(m_point[s], m_point[t]);
+    m_flagged[s] = any;
   }
   std::size_t broken = 0;
   for (Slot s = 0; s < m_bonds.size(); ++s) {

@@ -59,6 +59,13 @@ void ParticlePhase::breakStretchedBonds() {
   const Parcels& parcels = m_parcels;
   const auto id = parcels.id();
   const auto x = parcels.x(), y = parcels.y();
+  // Keep the tracker's memory in the parcels' cell order; parcels drift a few cells per 100
+  // gas steps, and one reorder costs about as much as two passes below.
+  constexpr std::uint64_t REORDER_EVERY = 100;
+  if (m_break_checks++ % REORDER_EVERY == 0) {
+    // Parcel ids are uint64 and tracker ids int64 of the same size, which may alias.
+    m_tracker->reorder({reinterpret_cast<const agglomeration::ParcelId*>(id.data()), id.size()});
+  }
   m_index_of_id.resize(m_parcels.nextId());  // every tracked id is a live parcel: no fill needed
   for (std::size_t k = 0; k < m_parcels.size(); ++k) m_index_of_id[id[k]] = static_cast<std::uint32_t>(k);
   const core::Grid& g = m_setup.grid;

@@ -195,7 +195,7 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   EXPECT_EQ(t.agglomerateId(3), t.agglomerateId(4));
   EXPECT_NE(t.agglomerateId(2), t.agglomerateId(3));
   EXPECT_EQ(t.agglomerateSize(4), 2u);
-  // Every remaining bond is offered once (the removal pass re-checks only flagged parcels).
+  // Every remaining bond is offered (from each end; the removal pass re-checks only flagged parcels).
   std::vector<std::pair<ParcelId, ParcelId>> seen;
   t.breakBondsIf(at_id, [&](const Point& p, const Point& q) {
     const auto a = static_cast<ParcelId>(std::min(p[0], q[0])), b = static_cast<ParcelId>(std::max(p[0], q[0]));
@@ -204,7 +204,66 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
     return false;
   });
   std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());  // offered from both ends
   EXPECT_EQ(seen, (std::vector<std::pair<ParcelId, ParcelId>>{{1, 2}, {3, 4}}));
 }
 
 }  // namespace
+
+namespace {
+
+/// Everything observable of a tracker over ids 0..n-1.
+struct Observed {
+  std::vector<std::pair<ParcelId, ParcelId>> bonds;
+  std::vector<ParcelId> members;
+  std::vector<std::size_t> offsets;
+  std::vector<std::int64_t> ids;
+  bool operator==(const Observed&) const = default;
+};
+
+Observed observe(const AgglomerateTracker& t, int n) {
+  Observed o{t.bonds(), {}, {}, {}};
+  t.agglomerates(o.members, o.offsets);
+  for (int id = 0; id < n; ++id) o.ids.push_back(t.agglomerateId(id));
+  return o;
+}
+
+}  // namespace
+
+// reorder() only moves memory: a reordered tracker and an untouched copy stay equal
+// through every later operation.
+TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
+  constexpr int N = 400;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> pick(0, N - 1);
+  AgglomerateTracker a, b;
+  for (int k = 0; k < 1200; ++k) {
+    const ParcelId i = pick(rng), j = pick(rng);
+    a.bond(i, j);
+    b.bond(i, j);
+  }
+  a.removeParcel(5);
+  b.removeParcel(5);  // a free slot before the reorder
+  std::vector<ParcelId> order;
+  for (int id = N - 1; id >= 0; id -= 2) order.push_back(id);  // half the ids, reversed
+  order.push_back(N + 50);                                       // an unknown id is ignored
+  a.reorder(order);
+  EXPECT_EQ(observe(a, N), observe(b, N));
+  EXPECT_EQ(a.parcelCount(), b.parcelCount());
+  for (int k = 0; k < 300; ++k) {
+    const ParcelId i = pick(rng), j = pick(rng);
+    switch (k % 4) {
+      case 0: a.recordCollision(i, j, Outcome::Rebound), b.recordCollision(i, j, Outcome::Rebound); break;
+      case 1: a.removeParcel(i), b.removeParcel(i); break;
+      default: a.bond(i, j), b.bond(i, j);
+    }
+  }
+  const auto x = [](ParcelId id) { return AgglomerateTracker::Point{static_cast<double>(id % 37), 0.0}; };
+  const auto far = [](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
+    return std::abs(p[0] - q[0]) > 20.0;
+  };
+  EXPECT_EQ(a.breakBondsIf(x, far), b.breakBondsIf(x, far));
+  EXPECT_EQ(observe(a, N), observe(b, N));
+  EXPECT_EQ(a.largestAgglomerate(), b.largestAgglomerate());
+  EXPECT_EQ(a.bondCount(), b.bondCount());
+}
