@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/Config.hpp"
 
@@ -31,8 +32,8 @@ AgglomerateBody fractalBody(const TrackingParams& p, double d, double m, std::si
 }
 
 AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
-  const auto it = m_index.find(id);
-  if (it != m_index.end()) return it->second;
+  if (const Slot* found = findSlot(id)) return *found;
+  if (id < 0) throw std::invalid_argument("AgglomerateTracker: parcel ids must be non-negative");
   Slot s;
   if (!m_free.empty()) {
     s = m_free.back();
@@ -51,13 +52,16 @@ AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
   m_parent[s] = s;
   m_size[s] = 1;
   m_min_id[s] = id;
-  m_index.emplace(id, s);
+  if (m_slot_of_id.size() <= static_cast<std::size_t>(id)) m_slot_of_id.resize(static_cast<std::size_t>(id) + 1, NO_SLOT);
+  m_slot_of_id[static_cast<std::size_t>(id)] = s;
+  ++m_parcels;
   return s;
 }
 
 const AgglomerateTracker::Slot* AgglomerateTracker::findSlot(ParcelId id) const {
-  const auto it = m_index.find(id);
-  return it == m_index.end() ? nullptr : &it->second;
+  if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
+  const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
+  return *s == NO_SLOT ? nullptr : s;
 }
 
 void AgglomerateTracker::addParcel(ParcelId id) { slotOf(id); }
@@ -81,7 +85,8 @@ void AgglomerateTracker::removeParcel(ParcelId id) {
   const Slot s = *found;
   release(id);
   m_live[s] = false;
-  m_index.erase(id);
+  m_slot_of_id[static_cast<std::size_t>(id)] = NO_SLOT;
+  --m_parcels;
   m_free.push_back(s);
   // No stale mark needed: a parcel without bonds is its own singleton root once release()
   // has marked any component it belonged to stale.
@@ -244,11 +249,10 @@ std::vector<std::pair<ParcelId, ParcelId>> AgglomerateTracker::bonds() const {
 }
 
 void AgglomerateTracker::reorder(std::span<const ParcelId> ids) {
-  constexpr Slot NONE = ~Slot{0};
-  std::vector<Slot> new_of_old(m_id.size(), NONE), old_of_new;
-  old_of_new.reserve(m_index.size());
+  std::vector<Slot> new_of_old(m_id.size(), NO_SLOT), old_of_new;
+  old_of_new.reserve(m_parcels);
   const auto take = [&](Slot old) {
-    if (new_of_old[old] != NONE) return;
+    if (new_of_old[old] != NO_SLOT) return;
     new_of_old[old] = static_cast<Slot>(old_of_new.size());
     old_of_new.push_back(old);
   };
@@ -265,7 +269,7 @@ void AgglomerateTracker::reorder(std::span<const ParcelId> ids) {
     bonds[k].reserve(m_bonds[old].size());  // allocated in the new order: contiguous
     for (const Slot t : m_bonds[old]) bonds[k].push_back(new_of_old[t]);
   }
-  for (auto& [key, slot] : m_index) slot = new_of_old[slot];
+  for (std::size_t k = 0; k < n; ++k) m_slot_of_id[static_cast<std::size_t>(id[k])] = static_cast<Slot>(k);
   m_id = std::move(id);
   m_bonds = std::move(bonds);
   m_live.assign(n, true);

@@ -21,7 +21,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "agglomeration/CollisionRule.hpp"
@@ -32,7 +31,8 @@ class Node;
 
 namespace riser::agglomeration {
 
-/// Parcel identity as used by dsmc/ (stable over the parcel's life).
+/// Parcel identity as used by dsmc/ (stable over the parcel's life). Non-negative; the
+/// tracker's id index takes 4 bytes per id up to the largest one seen.
 using ParcelId = std::int64_t;
 
 /// The `agglomeration.tracking` section.
@@ -89,7 +89,7 @@ class AgglomerateTracker {
   double meanAgglomerateSize() const;
   /// Number of agglomerates with A >= 2.
   std::size_t agglomerateCount() const;
-  std::size_t parcelCount() const { return m_index.size(); }
+  std::size_t parcelCount() const { return m_parcels; }
   std::size_t bondCount() const { return m_bond_count; }
   /// Members of every agglomerate (A >= 2) in CSR form: agglomerate a is
   /// ids[offsets[a] .. offsets[a+1]), members ascending, agglomerates by smallest id, so the
@@ -123,7 +123,11 @@ class AgglomerateTracker {
   /// Histogram N_a(A) of component sizes over live parcels.
   std::vector<std::size_t> sizeHistogram() const;
 
-  std::unordered_map<ParcelId, Slot> m_index;
+  static constexpr Slot NO_SLOT = ~Slot{0};
+  /// Slot of each parcel id, NO_SLOT when untracked. Dense: dsmc/ and dem/ number parcels
+  /// 0, 1, 2, ..., and a lookup here is on every collision and every label query.
+  std::vector<Slot> m_slot_of_id;
+  std::size_t m_parcels = 0;  ///< tracked parcels
   std::vector<ParcelId> m_id;                 ///< per slot
   std::vector<bool> m_live;                   ///< per slot
   std::vector<std::vector<Slot>> m_bonds;     ///< per slot: bonded partners (capacity reused)

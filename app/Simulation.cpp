@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 
 namespace riser::app {
@@ -73,19 +74,25 @@ Simulation::AgglomerateStats Simulation::agglomerateStats() const {
   AgglomerateStats s;
   const std::vector<std::int64_t> labels = m_particles->agglomerateLabels();
   if (labels.empty()) return s;
-  // Members per agglomerate (keyed by its label), over parcels in the domain.
-  std::unordered_map<std::int64_t, std::size_t> members;
+  // Members per agglomerate, over parcels in the domain. Labels are parcel ids (dense), so
+  // a reused counter array indexed by label replaces a hash map; it is zeroed as it is read.
   std::size_t singles = 0;
   for (std::int64_t a : labels) {
-    if (a < 0) ++singles;
-    else ++members[a];
+    if (a < 0) {
+      ++singles;
+      continue;
+    }
+    if (m_label_count.size() <= static_cast<std::size_t>(a)) m_label_count.resize(static_cast<std::size_t>(a) + 1, 0);
+    ++m_label_count[static_cast<std::size_t>(a)];
   }
   // P(A) = A N_a(A) / N_p (seed 002 Eq. 22, per size); a "member" count of 1 means the rest
   // of its agglomerate has left the domain, so it is counted as single.
   std::vector<double> histogram(2, 0.0);
   histogram[1] = static_cast<double>(singles);
   std::size_t in_agglomerates = 0;
-  for (const auto& [root, n] : members) {
+  for (std::int64_t a : labels) {
+    if (a < 0 || m_label_count[static_cast<std::size_t>(a)] == 0) continue;
+    const std::size_t n = std::exchange(m_label_count[static_cast<std::size_t>(a)], 0);  // each label once
     if (histogram.size() <= n) histogram.resize(n + 1, 0.0);
     histogram[n] += 1.0;
     if (n >= 2) {

@@ -82,6 +82,7 @@ class Simulation {
     std::vector<double> size_distribution;
   };
   AgglomerateStats agglomerateStats() const;
+  mutable std::vector<std::size_t> m_label_count;  ///< scratch of agglomerateStats(), all zero between calls
   /// Per cell: the 3-component velocity variance within the DSMC sub-cells (m^2/s^2).
   std::vector<double> subcellTemperature() const;
 

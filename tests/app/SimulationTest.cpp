@@ -1,6 +1,8 @@
 // The coupled run on a tiny riser: output layout, exact particle balance, blow-up
 // diagnostics that keep the data, interruption, and thread-count independence.
 #include <gtest/gtest.h>
+
+#include <map>
 #include <omp.h>
 
 #include <atomic>
@@ -83,6 +85,15 @@ TEST(Simulation, TinyRiserWritesTheDocumentedLayoutAndBalancesParcels) {
   for (double a : ids) bonded += a >= 0 ? 1 : 0;
   EXPECT_NEAR(1.0 - pa[1], eta[20], 1e-12);  // frame 2 (t = 20 ms) is series sample 20
   EXPECT_GE(bonded, (1.0 - pa[1]) * ids.size() - 0.5);
+  // P(A) recomputed from the frame's labels: A x (agglomerates of A members) / N_p.
+  std::map<double, std::size_t> members;
+  for (double a : ids) ++members[a];
+  std::vector<double> expected(pa.size(), 0.0);
+  for (const auto& [label, n] : members) {
+    if (label < 0) expected[1] += static_cast<double>(n);
+    else expected.at(n) += static_cast<double>(n);
+  }
+  for (std::size_t a = 1; a < pa.size(); ++a) EXPECT_NEAR(pa[a], expected[a] / ids.size(), 1e-12) << "A = " << a;
 }
 
 TEST(Simulation, ResultsDoNotDependOnThreadCount) {
