@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
-"""Overlay figures across the cases of a sweep (cf. seed 000 Figs. 17-21).
+"""Overlay figures across runs: the cases of a sweep, or any run directories (seed 000
+Figs. 16-21).
 
-  sweep_plot.py SWEEP_OUTPUT_DIR
+  sweep_plot.py SWEEP_OUTPUT_DIR                       -> SWEEP_OUTPUT_DIR/overlay.png
+  sweep_plot.py RUN_DIR[=LABEL] ... --out FIGURE.png   (e.g. the Li case at two e)
 
-Reads each finished case's run.h5 (docs/output-format.md) and draws, time-averaged over the
-last 60 % of the frames: the lateral solids-fraction profile and the lateral granular-
-temperature profile (both averaged over the middle third of the height), and the axial
-solids-fraction profile. Writes SWEEP_OUTPUT_DIR/overlay.png.
+Reads each finished run's run.h5 (docs/output-format.md) and draws, time-averaged over the
+last 60 % of the frames (the base case's 4-10 s of 10 s):
+  1. the lateral solids-fraction profile, middle third of the height (cf. Figs. 17, 20);
+  2. the lateral granular-temperature profile, same band (cf. Figs. 18, 21);
+  3. the axial solids-fraction profile (cf. Fig. 15);
+  4. the fraction of parcels bonded into agglomerates (A >= 2) against height, at the centre
+     (solid) and in the wall layer (dashed), from the parcel snapshots (cf. Figs. 13, 16:
+     the bond-graph measure of agglomerate existence, independent of the mean + n sigma
+     concentration criterion).
 """
+import argparse
 import json
-import sys
 from pathlib import Path
 
 import h5py
@@ -19,49 +26,107 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+WINDOW = 0.4  # averages start at this fraction of the run
 
-def profiles(run_h5):
-    with h5py.File(run_h5, "r", locking=False) as f:
-        x = f["grid/x"][:] * 1e3
-        y = f["grid/y"][:]
-        eps = f["fields/solids_fraction"]
-        theta = f["fields/granular_temperature"]
-        n = eps.shape[0]
-        first = int(0.4 * n)
-        e = eps[first:].mean(axis=0)
-        t = theta[first:].mean(axis=0)
-    ny = len(y)
-    band = slice(ny // 3, 2 * ny // 3)
+
+def field_profiles(f):
+    """Lateral eps_s and theta over the middle third, and the axial eps_s."""
+    x = f["grid/x"][:] * 1e3
+    y = f["grid/y"][:]
+    eps = f["fields/solids_fraction"]
+    theta = f["fields/granular_temperature"]
+    first = int(WINDOW * eps.shape[0])
+    e = eps[first:].mean(axis=0)
+    t = theta[first:].mean(axis=0)
+    band = slice(len(y) // 3, 2 * len(y) // 3)
     return x, y, e[band].mean(axis=0), t[band].mean(axis=0), e.mean(axis=1)
 
 
-def main():
-    out = Path(sys.argv[1])
-    manifest = json.loads((out / "manifest.json").read_text())
-    fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
-    drawn = 0
-    for name, case in sorted(manifest["cases"].items()):
-        run = Path(case["dir"]) / "run.h5"
-        if case.get("state") != "done" or not run.exists():
+def bonded_fraction(f, bins=20):
+    """Fraction of parcels in agglomerates of >= 2 in-domain members, against height, for the
+    centre third of the width and the outer tenth on each side."""
+    width = float(f["grid/x_faces"][-1])
+    height = float(f["grid/y_faces"][-1])
+    frames = sorted((k for k in f["parcels"] if k.startswith("frame_")), key=lambda k: int(k.split("_")[1]))
+    frames = [k for k in frames if f["parcels"][k].attrs["time"] >= WINDOW * f["parcels"][frames[-1]].attrs["time"]]
+    edges = np.linspace(0.0, height, bins + 1)
+    bonded = {"centre": np.zeros(bins), "wall": np.zeros(bins)}
+    total = {"centre": np.zeros(bins), "wall": np.zeros(bins)}
+    for k in frames:
+        g = f["parcels"][k]
+        x, y, label = g["x"][:], g["y"][:], g["agglomerate"][:].astype(np.int64)
+        if len(x) == 0:
             continue
-        x, y, e, t, axial = profiles(run)
-        ax[0].plot(x, e, label=name)
-        ax[1].plot(x, t, label=name)
-        ax[2].plot(axial, y, label=name)
+        members = np.zeros(len(label), dtype=np.int64)
+        has = label >= 0
+        if has.any():
+            _, inverse, counts = np.unique(label[has], return_inverse=True, return_counts=True)
+            members[has] = counts[inverse]
+        in_agglomerate = members >= 2
+        for name, where in (("centre", np.abs(x - width / 2) < width / 6),
+                            ("wall", (x < 0.1 * width) | (x > 0.9 * width))):
+            total[name] += np.histogram(y[where], edges)[0]
+            bonded[name] += np.histogram(y[where & in_agglomerate], edges)[0]
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    return mid, {n: np.divide(bonded[n], total[n], out=np.full(bins, np.nan), where=total[n] > 0) for n in bonded}
+
+
+def runs_from(args):
+    """(label, run.h5) pairs: the finished cases of a sweep, or the given run directories."""
+    if len(args.runs) == 1 and (Path(args.runs[0]) / "manifest.json").exists():
+        out = Path(args.runs[0])
+        manifest = json.loads((out / "manifest.json").read_text())
+        runs = [(name, Path(case["dir"]) / "run.h5") for name, case in sorted(manifest["cases"].items())
+                if case.get("state") == "done"]
+        return runs, Path(args.out) if args.out else out / "overlay.png"
+    if not args.out:
+        raise SystemExit("run directories need --out FIGURE.png")
+    runs = []
+    for spec in args.runs:
+        path, _, label = spec.partition("=")
+        runs.append((label or Path(path).name, Path(path) / "run.h5"))
+    return runs, Path(args.out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", help="a sweep directory, or run directories as DIR[=LABEL]")
+    parser.add_argument("--out", help="figure path (default SWEEP_DIR/overlay.png)")
+    args = parser.parse_args()
+    runs, figure = runs_from(args)
+    fig, ax = plt.subplots(1, 4, figsize=(18, 4.4))
+    drawn = 0
+    for label, run in runs:
+        if not run.exists():
+            continue
+        with h5py.File(run, "r", locking=False) as f:
+            x, y, e, t, axial = field_profiles(f)
+            heights, bonded = bonded_fraction(f)
+        line = ax[0].plot(x, e, label=label)[0]
+        ax[1].plot(x, t, label=label, color=line.get_color())
+        ax[2].plot(axial, y, label=label, color=line.get_color())
+        ax[3].plot(heights, bonded["centre"], "-", color=line.get_color(), label=f"{label}, centre")
+        ax[3].plot(heights, bonded["wall"], "--", color=line.get_color(), label=f"{label}, wall")
         drawn += 1
     if drawn == 0:
-        sys.exit("no finished case to plot")
+        raise SystemExit("no finished run to plot")
     ax[0].set(xlabel="x [mm]", ylabel="time-averaged solids fraction [-]",
               title="lateral profile, middle third (cf. Figs. 17, 20)")
     ax[1].set(xlabel="x [mm]", ylabel="granular temperature [m²/s²]",
               title="lateral profile, middle third (cf. Figs. 18, 21)")
-    ax[2].set(xlabel="time-averaged solids fraction [-]", ylabel="height y [m]", title="axial profile")
+    ax[2].set(xlabel="time-averaged solids fraction [-]", ylabel="height y [m]", title="axial profile (cf. Fig. 15)")
+    ax[3].set(xlabel="height y [m]", ylabel="parcels in agglomerates (A ≥ 2) [-]", ylim=(0, None),
+              title="bonded fraction: centre —, wall -- (cf. Fig. 16)")
+    ax[0].ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
+    ax[2].ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
     for a in ax:
         a.grid(alpha=0.3)
     ax[0].legend(fontsize=7)
+    ax[3].legend(fontsize=6)
     fig.tight_layout()
-    fig.savefig(out / "overlay.png", dpi=110)
-    print(f"wrote {out / 'overlay.png'}")
+    figure.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(figure, dpi=110)
+    print(f"wrote {figure}")
 
 
 if __name__ == "__main__":
