@@ -8,14 +8,6 @@
 
 namespace riser::dsmc {
 
-namespace {
-
-double primaryMass(const Parcels& p, std::size_t k) {
-  const double d = p.diameter()[k];
-  return p.density()[k] * core::PI * d * d * d / 6.0;
-}
-}  // namespace
-
 AgglomerateMotion::AgglomerateMotion(const agglomeration::TrackingParams& params, Eigen::Vector2d gravity,
                                      Eigen::Vector2d period)
     : m_params(params), m_gravity(gravity), m_period(period) {}
@@ -54,17 +46,20 @@ void AgglomerateMotion::finish(Parcels& parcels, const gas::GasFieldView& gas, c
     Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // mass-weighted, from the first member
     Eigen::Vector2d ug = Eigen::Vector2d::Zero(), force = Eigen::Vector2d::Zero();
     for (std::size_t q = first; q < last; ++q) {
-      const Member& s = m_members[q];
-      const double m = primaryMass(parcels, s.index), wm = weight[s.index] * m;
-      const double vol = core::PI * std::pow(parcels.diameter()[s.index], 3) / 6.0;
+      Member& s = m_members[q];
+      const double d = parcels.diameter()[s.index];
+      s.volume = core::PI * d * d * d / 6.0;  // the expression ParticleMotion uses, so own_drag cancels exactly
+      s.mass = parcels.density()[s.index] * s.volume;
+      s.grad = gas.pressureGradientAt(s.x, s.y);
+      const double m = s.mass, vol = s.volume, wm = weight[s.index] * m;
       mass += wm;
       mass_1 += m;
-      d_sum += parcels.diameter()[s.index];
+      d_sum += d;
       eps += wm * gas.porosity[s.cell];
       momentum += wm * Eigen::Vector3d{s.u, s.v, s.w};
       offset += wm * minimumImage(s.x - m_members[first].x, s.y - m_members[first].y);
       ug += wm * gas.velocityAt(s.x, s.y);
-      force -= weight[s.index] * vol * gas.pressureGradientAt(s.x, s.y);  // seed 000 Eq. (6)
+      force -= weight[s.index] * vol * s.grad;  // seed 000 Eq. (6)
       if (!extra_force.empty())
         force += weight[s.index] * Eigen::Vector2d{extra_force[2 * s.index], extra_force[2 * s.index + 1]};
     }
@@ -89,10 +84,9 @@ void AgglomerateMotion::finish(Parcels& parcels, const gas::GasFieldView& gas, c
     for (std::size_t q = first; q < last; ++q) {
       const Member& s = m_members[q];
       const std::size_t i = s.index;
-      const double m = primaryMass(parcels, i), wm = weight[i] * m;
-      const double vol = core::PI * std::pow(parcels.diameter()[i], 3) / 6.0;
+      const double m = s.mass, wm = weight[i] * m;
       // The member's own frozen acceleration, exactly as ParticleMotion used it.
-      Eigen::Vector2d ai = m_gravity - vol * gas.pressureGradientAt(s.x, s.y) / m;
+      Eigen::Vector2d ai = m_gravity - s.volume * s.grad / m;
       if (!extra_force.empty()) ai += Eigen::Vector2d{extra_force[2 * i], extra_force[2 * i + 1]} / m;
       const Eigen::Vector2d own_drag{wm * ((u[i] - s.u) - ai.x() * dt), wm * ((v[i] - s.v) - ai.y() * dt)};
       const Eigen::Vector2d share = body_drag * (wm / mass);

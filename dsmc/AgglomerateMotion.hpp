@@ -61,6 +61,9 @@ class AgglomerateMotion {
     std::size_t index;     ///< parcel index (valid between begin and finish)
     std::size_t cell;      ///< gas cell at the start of the step
     double x, y, u, v, w;  ///< start state
+    // Set by finish()'s first pass, reused by its second.
+    double mass = 0.0, volume = 0.0;          ///< one real particle
+    Eigen::Vector2d grad = Eigen::Vector2d::Zero();  ///< gas pressure gradient at the start position
   };
   Eigen::Vector2d minimumImage(double dx, double dy) const;
 

@@ -20,6 +20,7 @@
 #include "gas/GasField.hpp"
 #include "gas/GasParams.hpp"
 #include "gas/GasSolver.hpp"
+#include "closed_box.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -98,7 +99,7 @@ TEST(AgglomerateMotion, GasPlusParcelMomentumIsConservedWithBodies) {
       "gas: {gravity: 0, time_step: 1e-5 s}\n"
       "particles: {time_step: 1e-6 s, drag: {model: di_felice}}\n"
       "collision: {model: none}\n");
-  const auto grid = core::Grid::uniform(8, 8, 8e-3, 8e-3, 1e-6);
+  const auto grid = dsmc::test::closedBoxGrid();
   const auto sides = core::Boundaries::periodicBox();
   const auto gas_params = gas::GasParams::fromYaml(cfg.root().child("gas"));
   gas::GasSolver gas(grid, sides, gas_params);
@@ -109,36 +110,15 @@ TEST(AgglomerateMotion, GasPlusParcelMomentumIsConservedWithBodies) {
   params.break_separation = 0.0;
   agglomeration::AgglomerateTracker tracker;
   phase.track(&tracker, params);
-  core::RandomStream rng(3, core::Stream::Test, 0, 0);
-  for (int k = 0; k < 20 * 64; ++k)
-    phase.parcels().add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), 0.2 + 0.01 * rng.normal(),
-                         0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
-  for (int k = 0; k < 20 * 64; ++k)
+  dsmc::test::addDriftingParcels(phase.parcels(), grid);
+  for (std::size_t k = 0; k < phase.parcels().size(); ++k)
     if (k % 10 != 0) tracker.bond(k - 1, k);  // bodies of 10 parcels spread over the box
-  const std::size_t nc = grid.cells();
-  std::vector<double> beta(nc), sx(nc), sy(nc), ones(nc, 1.0);
-  gas.setPorosity(ones);
-  auto total = [&]() -> Eigen::Vector2d {
-    const Eigen::Vector3d pp = phase.momentum();
-    return Eigen::Vector2d{pp.x(), pp.y()} + gas.totalMomentum();
-  };
-  const Eigen::Vector2d p0 = total();
-  const double scale = phase.momentum().norm();
-  Eigen::Vector2d pressure_impulse{0.0, 0.0}, drag_impulse{0.0, 0.0}, gas_residual{0.0, 0.0};
-  for (int step = 0; step < 300; ++step) {
-    phase.advance(gas.view(), gas_params.time_step);
-    phase.interphaseCoupling(beta, sx, sy, false);
-    gas.setInterphaseCoupling(beta, sx, sy);
-    const Eigen::Vector2d gas_before = gas.totalMomentum();
-    gas.advance();
-    gas_residual += gas.totalMomentum() - gas_before + phase.exchange().total();
-    pressure_impulse += phase.exchange().totalPressure();
-    drag_impulse += phase.exchange().total();
-  }
-  const Eigen::Vector2d ours = total() - p0 - pressure_impulse - gas_residual;
+  const dsmc::test::MomentumBooks books = dsmc::test::runClosedBox(phase, gas, gas_params.time_step, 300);
+  const double scale = books.scale;
+  const Eigen::Vector2d ours = books.exchangeResidual();
   std::printf("drag impulse %.4e of parcel momentum %.4e; exchange residual %.3e (relative %.2e)\n",
-              drag_impulse.norm(), scale, ours.norm(), ours.norm() / scale);
-  EXPECT_GT(drag_impulse.norm(), 0.1 * scale);
+              books.drag_impulse.norm(), scale, ours.norm(), ours.norm() / scale);
+  EXPECT_GT(books.drag_impulse.norm(), 0.1 * scale);
   EXPECT_EQ(tracker.agglomerateCount(), 128u);
   EXPECT_LT(ours.norm(), 1e-12 * scale);
 }
