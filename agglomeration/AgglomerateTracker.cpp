@@ -58,12 +58,6 @@ AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
   return s;
 }
 
-const AgglomerateTracker::Slot* AgglomerateTracker::findSlot(ParcelId id) const {
-  if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
-  const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
-  return *s == NO_SLOT ? nullptr : s;
-}
-
 void AgglomerateTracker::addParcel(ParcelId id) { slotOf(id); }
 
 void AgglomerateTracker::release(ParcelId id) {

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "agglomeration/CollisionRule.hpp"
@@ -96,14 +97,14 @@ class AgglomerateTracker {
   /// order is independent of the history of the bond graph. Buffers are reused.
   void agglomerates(std::vector<ParcelId>& ids, std::vector<std::size_t>& offsets) const;
   using Point = std::array<double, 2>;
-  /// Rule 4: breaks every bond whose ends, placed at position_of(id) (called once per parcel),
-  /// satisfy stretched(p, q), which must be symmetric (called from both ends); returns how
-  /// many. Positions
-  /// are gathered per slot first, so a bond costs one memory access instead of a lookup per
-  /// end. The check runs on OpenMP threads and the removal serially in slot order, so the
+  /// Rule 4: breaks every bond whose ends satisfy stretched(p, q), which must be symmetric
+  /// (it is called from both ends); returns how many. `ids` lists every tracked parcel (in
+  /// any order: the caller's storage order is the fast one) and position_at(k) is the
+  /// position of ids[k]. Positions are gathered per slot first, so a bond costs one memory
+  /// access. The check runs on OpenMP threads and the removal serially in slot order, so the
   /// outcome does not depend on the thread count.
-  template <class PositionOf, class Stretched>
-  std::size_t breakBondsIf(PositionOf&& position_of, Stretched&& stretched);
+  template <class Ids, class PositionAt, class Stretched>
+  std::size_t breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched);
   /// Renumbers the internal slots in the order of `ids` (tracked parcels missing from it go
   /// last) and lays the bond lists out afresh in that order. Given the caller's storage order
   /// (sorted by cell), bonded parcels, which are near each other in space, become near each
@@ -115,7 +116,11 @@ class AgglomerateTracker {
  private:
   using Slot = std::uint32_t;
   Slot slotOf(ParcelId id);             ///< registers when unknown
-  const Slot* findSlot(ParcelId id) const;
+  const Slot* findSlot(ParcelId id) const {  ///< nullptr when untracked
+    if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
+    const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
+    return *s == NO_SLOT ? nullptr : s;
+  }
   Slot root(Slot s) const;              ///< find with path halving; rebuilds if stale
   Slot findRoot(Slot s) const;
   void unite(Slot a, Slot b) const;
@@ -143,14 +148,21 @@ class AgglomerateTracker {
   std::vector<std::uint8_t> m_flagged;  ///< per slot: has a stretched bond (breakBondsIf)
 };
 
-template <class PositionOf, class Stretched>
-std::size_t AgglomerateTracker::breakBondsIf(PositionOf&& position_of, Stretched&& stretched) {
+template <class Ids, class PositionAt, class Stretched>
+std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched) {
   const auto slots = static_cast<std::int64_t>(m_bonds.size());
+  const auto n = static_cast<std::int64_t>(std::size(ids));
   m_point.resize(m_bonds.size());
   m_flagged.assign(m_bonds.size(), 0);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < slots; ++s)
-    if (m_live[s]) m_point[s] = position_of(m_id[s]);
+  std::size_t found = 0;
+#pragma omp parallel for schedule(static) reduction(+ : found)
+  for (std::int64_t k = 0; k < n; ++k) {
+    if (const Slot* s = findSlot(static_cast<ParcelId>(ids[k]))) {
+      m_point[*s] = position_at(k);
+      ++found;
+    }
+  }
+  if (found != m_parcels) throw std::logic_error("AgglomerateTracker::breakBondsIf: a tracked parcel is not in ids");
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < slots; ++s) {
     if (!m_live[s]) continue;

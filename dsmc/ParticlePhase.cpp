@@ -66,17 +66,12 @@ void ParticlePhase::breakStretchedBonds() {
     // Parcel ids are uint64 and tracker ids int64 of the same size, which may alias.
     m_tracker->reorder({reinterpret_cast<const agglomeration::ParcelId*>(id.data()), id.size()});
   }
-  m_index_of_id.resize(m_parcels.nextId());  // every tracked id is a live parcel: no fill needed
-  for (std::size_t k = 0; k < m_parcels.size(); ++k) m_index_of_id[id[k]] = static_cast<std::uint32_t>(k);
   const core::Grid& g = m_setup.grid;
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
   const double limit2 = m_break_distance * m_break_distance;
   using Point = agglomeration::AgglomerateTracker::Point;
   m_tracker->breakBondsIf(
-      [&](agglomeration::ParcelId a) {
-        const std::uint32_t i = m_index_of_id[static_cast<std::size_t>(a)];
-        return Point{x[i], y[i]};
-      },
+      id, [&](std::size_t k) { return Point{x[k], y[k]}; },
       [&](const Point& p, const Point& q) {
         double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
         if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides

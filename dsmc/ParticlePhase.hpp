@@ -117,7 +117,6 @@ class ParticlePhase {
   agglomeration::AgglomerateTracker* m_tracker = nullptr;
   double m_break_distance = 0.0;               ///< rule 4 separation, m (0: never)
   std::unique_ptr<AgglomerateMotion> m_bodies; ///< move_as_one_body
-  std::vector<std::uint32_t> m_index_of_id;    ///< scratch for rule 4
   std::uint64_t m_break_checks = 0;            ///< rule-4 passes so far (paces the tracker's reorder)
 
   /// Rule 4 of the tracker: breaks bonds longer than m_break_distance.

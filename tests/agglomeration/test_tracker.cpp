@@ -184,9 +184,10 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   t.bond(2, 3);
   t.bond(3, 4);
   // Place parcel id at x = id, so the predicate sees the ids.
-  const auto at_id = [](ParcelId id) { return AgglomerateTracker::Point{static_cast<double>(id), 0.0}; };
+  const std::vector<ParcelId> ids{4, 3, 2, 1};
+  const auto at_id = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(ids[k]), 0.0}; };
   using Point = AgglomerateTracker::Point;
-  const std::size_t broken = t.breakBondsIf(at_id, [](const Point& p, const Point& q) {
+  const std::size_t broken = t.breakBondsIf(ids, at_id, [](const Point& p, const Point& q) {
     return std::min(p[0], q[0]) == 2.0 && std::max(p[0], q[0]) == 3.0;
   });
   EXPECT_EQ(broken, 1u);
@@ -197,7 +198,7 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   EXPECT_EQ(t.agglomerateSize(4), 2u);
   // Every remaining bond is offered (from each end; the removal pass re-checks only flagged parcels).
   std::vector<std::pair<ParcelId, ParcelId>> seen;
-  t.breakBondsIf(at_id, [&](const Point& p, const Point& q) {
+  t.breakBondsIf(ids, at_id, [&](const Point& p, const Point& q) {
     const auto a = static_cast<ParcelId>(std::min(p[0], q[0])), b = static_cast<ParcelId>(std::max(p[0], q[0]));
 #pragma omp critical
     seen.emplace_back(a, b);
@@ -205,6 +206,9 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   });
   std::sort(seen.begin(), seen.end());
   seen.erase(std::unique(seen.begin(), seen.end()), seen.end());  // offered from both ends
+  // Every tracked parcel needs a position: a missing one would compare against garbage.
+  const std::vector<ParcelId> partial{1, 2, 3};
+  EXPECT_THROW(t.breakBondsIf(partial, at_id, [](const Point&, const Point&) { return false; }), std::logic_error);
   EXPECT_EQ(seen, (std::vector<std::pair<ParcelId, ParcelId>>{{1, 2}, {3, 4}}));
 }
 
@@ -258,11 +262,14 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
       default: a.bond(i, j), b.bond(i, j);
     }
   }
-  const auto x = [](ParcelId id) { return AgglomerateTracker::Point{static_cast<double>(id % 37), 0.0}; };
+  std::vector<ParcelId> tracked;
+  for (int id = 0; id < N; ++id)
+    if (b.agglomerateSize(id) > 0) tracked.push_back(id);
+  const auto x = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 37), 0.0}; };
   const auto far = [](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
     return std::abs(p[0] - q[0]) > 20.0;
   };
-  EXPECT_EQ(a.breakBondsIf(x, far), b.breakBondsIf(x, far));
+  EXPECT_EQ(a.breakBondsIf(tracked, x, far), b.breakBondsIf(tracked, x, far));
   EXPECT_EQ(observe(a, N), observe(b, N));
   EXPECT_EQ(a.largestAgglomerate(), b.largestAgglomerate());
   EXPECT_EQ(a.bondCount(), b.bondCount());
