@@ -65,10 +65,18 @@ void FftPressureSolver::plan(Kind kx, Kind ky) {
   const auto bwd = [](Kind k) { return k == Kind::Periodic ? FFTW_HC2R : k == Kind::NeumannNeumann ? FFTW_REDFT01 : FFTW_REDFT11; };
   const auto norm = [](Kind k, int n) { return k == Kind::Periodic ? double(n) : 2.0 * n; };
   // Row-major [ny][nx]: cell i + nx j. FFTW_MEASURE once; plans are reused for every solve.
-  m_forward = fftw_plan_r2r_2d(m_ny, m_nx, m_buf, m_buf, fwd(ky), fwd(kx), FFTW_MEASURE);
-  m_backward = fftw_plan_r2r_2d(m_ny, m_nx, m_buf, m_buf, bwd(ky), bwd(kx), FFTW_MEASURE);
+  m_tridiagonal_y = ky == Kind::NeumannDirichlet;
+  if (m_tridiagonal_y) {  // ny transforms of length nx, one per row
+    const fftw_r2r_kind f = fwd(kx), b = bwd(kx);
+    m_forward = fftw_plan_many_r2r(1, &m_nx, m_ny, m_buf, nullptr, 1, m_nx, m_buf, nullptr, 1, m_nx, &f, FFTW_MEASURE);
+    m_backward = fftw_plan_many_r2r(1, &m_nx, m_ny, m_buf, nullptr, 1, m_nx, m_buf, nullptr, 1, m_nx, &b, FFTW_MEASURE);
+    m_scale = 1.0 / norm(kx, m_nx);
+  } else {
+    m_forward = fftw_plan_r2r_2d(m_ny, m_nx, m_buf, m_buf, fwd(ky), fwd(kx), FFTW_MEASURE);
+    m_backward = fftw_plan_r2r_2d(m_ny, m_nx, m_buf, m_buf, bwd(ky), bwd(kx), FFTW_MEASURE);
+    m_scale = 1.0 / (norm(kx, m_nx) * norm(ky, m_ny));
+  }
   if (!m_forward || !m_backward) throw std::runtime_error("FftPressureSolver: FFTW planning failed");
-  m_scale = 1.0 / (norm(kx, m_nx) * norm(ky, m_ny));
   m_lambda_x = eigenvalues(kx, m_nx);
   m_lambda_y = eigenvalues(ky, m_ny);
   m_kx = kx;
@@ -117,8 +125,9 @@ void FftPressureSolver::setCoefficients(const PressureSystem& s) {
   if (kx == Kind::NeumannDirichlet) m_direct = m_direct && uniform(bx_hi, 2.0 * cx);
   if (ky == Kind::NeumannDirichlet) m_direct = m_direct && uniform(by_hi, 2.0 * cy);
   m_singular = kx != Kind::NeumannDirichlet && ky != Kind::NeumannDirichlet;
-  m_inv_eig.resize(static_cast<std::size_t>(m_nx) * m_ny);
-  for (int j = 0; j < m_ny; ++j) {
+  if (m_tridiagonal_y) thomasFactors(cx, cy);
+  m_inv_eig.resize(m_tridiagonal_y ? 0 : static_cast<std::size_t>(m_nx) * m_ny);
+  for (int j = 0; j < m_ny && !m_tridiagonal_y; ++j) {
     for (int i = 0; i < m_nx; ++i) {
       const double e = cx * m_lambda_x[i] + cy * m_lambda_y[j];
       m_inv_eig[i + nx * j] = e > 0.0 ? m_scale / e : 0.0;  // the null mode (singular case) is dropped
@@ -131,12 +140,53 @@ void FftPressureSolver::setCoefficients(const PressureSystem& s) {
   m_q.resize(n);
 }
 
-// Reads r, writes x: forward transform, divide by the eigenvalues, backward transform.
+// For x mode i the y operator is cy T + cx λx_i with T = tridiag(−1, 2, −1), except T_00 = 1
+// (Neumann inlet: ghost p_−1 = p_0) and T_(n−1)(n−1) = 3 (Dirichlet face at half a cell: ghost
+// p_n = −p_(n−1)), the operator whose DCT-IV eigenvalues are 2 − 2cos(π(k+½)/n).
+void FftPressureSolver::thomasFactors(double cx, double cy) {
+  const std::size_t nx = static_cast<std::size_t>(m_nx);
+  m_thomas_cy = cy;
+  m_thomas_c.resize(nx * m_ny);
+  m_thomas_inv.resize(nx * m_ny);
+  for (std::size_t i = 0; i < nx; ++i) {
+    double c_prev = 0.0;
+    for (int j = 0; j < m_ny; ++j) {
+      const double t = (j > 0 ? 1.0 : 0.0) + (j + 1 < m_ny ? 1.0 : 0.0) + (j + 1 == m_ny ? 2.0 : 0.0);
+      const double denominator = cy * t + cx * m_lambda_x[i] + cy * c_prev;  // b_j − a c'_(j−1), a = −cy
+      const std::size_t k = i + nx * j;
+      m_thomas_inv[k] = 1.0 / denominator;
+      m_thomas_c[k] = -cy * m_thomas_inv[k];
+      c_prev = m_thomas_c[k];
+    }
+  }
+}
+
+// Reads r, writes x: forward transform, divide by the eigenvalues (or solve the tridiagonal
+// systems in y), backward transform.
 void FftPressureSolver::transformSolve(std::span<const double> r, std::span<double> x) {
   const std::size_t n = r.size();
   std::copy(r.begin(), r.end(), m_buf);
   fftw_execute(m_forward);
-  for (std::size_t k = 0; k < n; ++k) m_buf[k] *= m_inv_eig[k];
+  if (m_tridiagonal_y) {
+    // All x modes at once, row by row (the inner loop runs over modes and vectorises).
+    const std::size_t nx = static_cast<std::size_t>(m_nx);
+    const double cy = m_thomas_cy;
+    for (std::size_t i = 0; i < nx; ++i) m_buf[i] *= m_scale * m_thomas_inv[i];
+    for (int j = 1; j < m_ny; ++j) {
+      double* row = m_buf + nx * j;
+      const double* below = row - nx;
+      const double* inv = m_thomas_inv.data() + nx * j;
+      for (std::size_t i = 0; i < nx; ++i) row[i] = (m_scale * row[i] + cy * below[i]) * inv[i];
+    }
+    for (int j = m_ny - 2; j >= 0; --j) {
+      double* row = m_buf + nx * j;
+      const double* above = row + nx;
+      const double* c = m_thomas_c.data() + nx * j;
+      for (std::size_t i = 0; i < nx; ++i) row[i] -= c[i] * above[i];
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) m_buf[k] *= m_inv_eig[k];
+  }
   fftw_execute(m_backward);
   std::copy(m_buf, m_buf + n, x.begin());
 }
