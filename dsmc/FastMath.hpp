@@ -12,15 +12,7 @@
 #include <bit>
 #include <cstdint>
 
-/// Compiles the function it marks once for x86-64-v3 (AVX2 + FMA) beside the baseline, the
-/// loader picking the best the CPU has (GCC function multi-versioning); elsewhere a no-op.
-/// The vectorised per-parcel loops run 4 doubles wide instead of 2. Within one machine the
-/// same version always runs, so results stay bit-identical across thread counts.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define RISER_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define RISER_SIMD_CLONES
-#endif
+#include "core/Simd.hpp"  // RISER_SIMD_CLONES
 
 namespace riser::dsmc {
 

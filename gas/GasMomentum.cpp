@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "gas/GasSolver.hpp"
+#include "core/Simd.hpp"
 #include "gas/GasSolverDetail.hpp"
 
 namespace riser::gas {
@@ -92,7 +93,7 @@ struct FaceLine {
 /// k e[i] and the deferred flux of φ between phi[i − s] (minus side) and phi[i] (plus side),
 /// φ read at i − 2s … i + s. Separate restrict-qualified arrays, so the loop vectorises.
 template <Convection scheme>
-void facePass(int n, const double* __restrict g0, const double* __restrict g1, const double* __restrict e,
+RISER_SIMD_CLONES void facePass(int n, const double* __restrict g0, const double* __restrict g1, const double* __restrict e,
               double k, const double* __restrict phi, std::ptrdiff_t s, double* __restrict f,
               double* __restrict d, double* __restrict dc) {
   for (int i = 0; i < n; ++i) {
@@ -105,7 +106,7 @@ void facePass(int n, const double* __restrict g0, const double* __restrict g1, c
 }  // namespace
 
 template <Convection scheme>
-void GasSolver::assembleUWith(double dt) {
+RISER_SIMD_CLONES void GasSolver::assembleUWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny, lo = m_iu_lo, hi = m_iu_hi;
   const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
   const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt, body = m_params.body_force_x * vol;
@@ -206,7 +207,7 @@ void GasSolver::assembleUWith(double dt) {
 }
 
 template <Convection scheme>
-void GasSolver::assembleVWith(double dt) {
+RISER_SIMD_CLONES void GasSolver::assembleVWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
   const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt;
@@ -408,7 +409,7 @@ Equations equations(const std::vector<double>& ap, const std::vector<double>& ae
 
 // max |residual / aP| over the unknown u faces, m/s: how far the current field is from
 // satisfying the freshly assembled momentum equations.
-double GasSolver::momentumResidualU() const {
+RISER_SIMD_CLONES double GasSolver::momentumResidualU() const {
   const Equations q = equations(m_cu.ap, m_cu.ae, m_cu.aw, m_cu.an, m_cu.as, m_cu.b);
   double worst = 0.0;
   for (int j = 0; j < m_grid.ny; ++j) {
@@ -418,7 +419,7 @@ double GasSolver::momentumResidualU() const {
   return worst;
 }
 
-double GasSolver::momentumResidualV() const {
+RISER_SIMD_CLONES double GasSolver::momentumResidualV() const {
   const Equations q = equations(m_cv.ap, m_cv.ae, m_cv.aw, m_cv.an, m_cv.as, m_cv.b);
   double worst = 0.0;
   for (int j = m_jv_lo; j < m_jv_hi; ++j) {

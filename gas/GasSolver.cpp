@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/Simd.hpp"
 #include "gas/GasSolverDetail.hpp"
 #include "gas/PressureSolvers.hpp"
 #include "gas/SubgridModels.hpp"
@@ -278,7 +279,7 @@ void GasSolver::applyBoundaryValues() {
 }
 
 // Mass fluxes ρ ε_f u_f A through every face (kg/s), from the current velocities.
-void GasSolver::computeFluxes() {
+RISER_SIMD_CLONES void GasSolver::computeFluxes() {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double rho = m_params.density, ax = m_ax, ay = m_ay;
   const double *eu = m_eps_u.data(), *u = m_u.data(), *ev = m_eps_v.data(), *v = m_v.data();
@@ -298,7 +299,7 @@ void GasSolver::refreshDerived() {
 
 // |S| = √(2 S:S) per cell (normal strains exact at the centre, shear strain the mean of the
 // four corner values), then μ_eff = μ_lam + μ_t from the subgrid model (seed 000 Eq. 5).
-void GasSolver::updateViscosity() {
+RISER_SIMD_CLONES void GasSolver::updateViscosity() {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double dx = m_grid.dx, dy = m_grid.dy;
   const std::size_t sc = static_cast<std::size_t>(nx) + 1;  // corner stride
@@ -404,7 +405,7 @@ void GasSolver::updatePressureSystem(double dt) {
 // rhs_c = −(ρ V (ε − ε_old)/Δt + Σ outflow), seed 000 Eq. (1) per cell; returns max |imbalance|.
 // A non-finite imbalance anywhere makes `poison` non-finite (0 · ±inf and 0 · NaN are NaN), so
 // the loop needs no per-cell test; the cell is looked up only on that error path.
-double GasSolver::massImbalance(double dt) {
+RISER_SIMD_CLONES double GasSolver::massImbalance(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double k = m_params.density * m_vol / dt;
   double worst = 0.0, poison = 0.0;
