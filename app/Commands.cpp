@@ -64,7 +64,7 @@ nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, 
   j["gas_steps"] = t.gas_steps;
   j["particle_steps"] = t.particle_steps;
   j["parcel_steps"] = t.parcel_steps;
-  j["parcel_steps_per_second"] = t.wall_time > 0 ? t.parcel_steps / t.wall_time : 0.0;
+  j["parcel_steps_per_second"] = t.parcel_steps_per_second;
   j["threads"] = omp_get_max_threads();
   j["parcels_final"] = sim.parcels().size();
   j["parcels_initial"] = b.initial;
@@ -146,7 +146,7 @@ int commandRun(const RunOptions& options) {
   core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
   log->info("{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
             status, totals.simulated_time, totals.wall_time,
-            totals.wall_time > 0 ? totals.parcel_steps / totals.wall_time : 0.0, totals.collisions, totals.agglomerating);
+            totals.parcel_steps_per_second, totals.collisions, totals.agglomerating);
   if (status != "completed") {
     if (checkpoints) log->info("checkpoint written; continue with: riser run --restart {}", dir.string());
     return EXIT_RUN_FAILED;

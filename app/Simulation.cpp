@@ -265,6 +265,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   const long checkpoint_every = rs.checkpoint_interval > 0 ? stepsIn(rs.checkpoint_interval, dt) : 0;
   if (!out.resumed()) declareOutputs(out);
   m_wall_start = std::chrono::steady_clock::now();
+  const double parcel_steps_at_start = m_parcel_steps;
   auto sample = [&](long step) {
     if (step % series_every == 0) writeSeries(out);
     if (step % fields_every == 0) writeFields(out);
@@ -287,6 +288,8 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   RunTotals t;
   t.simulated_time = m_time;
   t.wall_time = wallTime();
+  const double elapsed = t.wall_time - m_wall_before;
+  t.parcel_steps_per_second = elapsed > 0.0 ? (m_parcel_steps - parcel_steps_at_start) / elapsed : 0.0;
   t.gas_steps = m_gas_steps;
   t.particle_steps = m_particles->stepIndex();
   t.parcel_steps = m_parcel_steps;
