@@ -404,7 +404,7 @@ const std::vector<std::string> HEADLINE = {
     "post.agglomerates.r_over_d_0.025_mean_frequency_hz", "post.agglomerates.r_over_d_0.475_mean_frequency_hz",
     "post.agglomerates.r_over_d_0.025_mean_time_fraction", "post.agglomerates.r_over_d_0.475_mean_time_fraction",
     "theta_centre", "theta_wall", "collision_ratio_dsmc_kt", "collision_ratio_dsmc_kt_subcell",
-    "run.agglomerating_fraction",
+    "run.agglomerating_fraction", "post.agglomerates.agglomeration_rate",
     "run.bond_number", "run.agglomerate_number", "run.wall_time_s"};
 
 /// Columns computed from others: granular temperature at the centre and wall probes

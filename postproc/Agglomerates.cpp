@@ -1,6 +1,8 @@
 #include "postproc/Agglomerates.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace riser::postproc {
 
@@ -132,7 +134,23 @@ void AgglomerateAnalysis::finish(const RunInfo& info, PostOutput& out) {
     out.summary(name(), key + "_mean_frequency_hz", mean_l / g.ny);
   }
   out.summary(name(), "sigma_factor", m_sigma_factor);
+  writeAgglomerationRate(info, out);
   writeDurations(info, out);
+}
+
+// eta = parcels in bonded agglomerates / all parcels (seed 002 "agglomeration rate", seed 004
+// N_agg/N_tot), from the run's time series, averaged over the window's samples: the
+// bond-graph measure beside the mean + n sigma concentration criterion above.
+void AgglomerateAnalysis::writeAgglomerationRate(const RunInfo& info, PostOutput& out) const {
+  const std::vector<double> t = info.run.readSeries("time"), eta = info.run.readSeries("agglomerated_fraction");
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < std::min(t.size(), eta.size()); ++k) {
+    if (t[k] < info.t0 || t[k] > info.t1) continue;
+    sum += eta[k];
+    ++n;
+  }
+  if (n > 0) out.summary(name(), "agglomeration_rate", sum / static_cast<double>(n));
 }
 
 void AgglomerateAnalysis::writeDurations(const RunInfo& info, PostOutput& out) const {

@@ -83,6 +83,7 @@ class AgglomerateAnalysis : public Analysis {
   void finish(const RunInfo& info, PostOutput& out) override;
 
  private:
+  void writeAgglomerationRate(const RunInfo& info, PostOutput& out) const;
   void writeDurations(const RunInfo& info, PostOutput& out) const;
   double m_sigma_factor;
   std::vector<RunningMoments> m_moments;      ///< per cell, pass 0

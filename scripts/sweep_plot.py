@@ -3,6 +3,7 @@
 Figs. 16-21).
 
   sweep_plot.py SWEEP_OUTPUT_DIR                       -> SWEEP_OUTPUT_DIR/overlay.png
+                                                          (+ regime.png, see below)
   sweep_plot.py RUN_DIR[=LABEL] ... --out FIGURE.png   (e.g. the Li case at two e)
 
 Reads each finished run's run.h5 (docs/output-format.md) and draws, time-averaged over the
@@ -14,6 +15,9 @@ last 60 % of the frames (the base case's 4-10 s of 10 s):
      (solid) and in the wall layer (dashed), from the parcel snapshots (cf. Figs. 13, 16:
      the bond-graph measure of agglomerate existence, independent of the mean + n sigma
      concentration criterion).
+For a sweep whose cases differ in Ag (a cohesion or restitution axis), regime.png draws the
+agglomeration rate (window mean of the bonded fraction, post summary) against Ag and against
+Bo_G (seed 004 Fig. 5), one marker per case.
 """
 import argparse
 import json
@@ -88,6 +92,37 @@ def runs_from(args):
     return runs, Path(args.out)
 
 
+def regime(runs, figure):
+    """Agglomeration rate against Ag and Bo_G, one point per case (seed 004 Fig. 5)."""
+    points = []
+    for label, run in runs:
+        try:
+            summary = json.loads((run.parent / "summary.json").read_text())
+            post = json.loads((run.parent / "post" / "summary.json").read_text())
+            points.append((label, summary["agglomerate_number"], summary["bond_number"],
+                           post["agglomerates"]["agglomeration_rate"]))
+        except (OSError, KeyError, ValueError):
+            continue
+    if len({p[1] for p in points}) < 2:
+        return False
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+    for label, ag, bo, eta in points:
+        ax[0].plot(ag, eta, "o", label=label)
+        ax[1].plot(bo, eta, "o", label=label)
+    ax[0].set(xscale="log", xlabel="Ag = v_cr² / (3 U_t²) [-]", ylabel="agglomeration rate η [-]",
+              title="η against Ag (cf. seed 004 Fig. 5a)")
+    ax[1].set(xscale="log", xlabel="Bo_G = F_max / (ρ_g U_t² d²) [-]", ylabel="agglomeration rate η [-]",
+              title="η against Bo_G (cf. seed 004 Fig. 5b)")
+    for a in ax:
+        a.grid(alpha=0.3, which="both")
+        a.set_ylim(0, 1)
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(figure, dpi=110)
+    print(f"wrote {figure}")
+    return True
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", help="a sweep directory, or run directories as DIR[=LABEL]")
@@ -127,6 +162,8 @@ def main():
     figure.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(figure, dpi=110)
     print(f"wrote {figure}")
+    if len(args.runs) == 1 and (Path(args.runs[0]) / "manifest.json").exists():
+        regime(runs, figure.with_name("regime.png"))
 
 
 if __name__ == "__main__":

@@ -90,7 +90,20 @@ TEST(Cli, RunThenPostProducesResults) {
   EXPECT_NE(again.output.find("already holds a run"), std::string::npos);
   const auto post = runRiser("post " + dir.string() + " --no-figures");
   EXPECT_EQ(post.status, 0) << post.output;
-  EXPECT_TRUE(fs::exists(dir / "post" / "summary.json"));
+  ASSERT_TRUE(fs::exists(dir / "post" / "summary.json"));
+  // The agglomeration rate is the window mean of the run's bonded fraction.
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "post" / "summary.json"));
+  const double t0 = summary["run"]["window_start_s"], t1 = summary["run"]["window_end_s"];
+  riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
+  const auto t = riser::core::h5::readArray(f.id(), "time_series/time").data;
+  const auto eta = riser::core::h5::readArray(f.id(), "time_series/agglomerated_fraction").data;
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 && t[k] <= t1) sum += eta[k], ++n;
+  ASSERT_GT(n, 0);
+  EXPECT_GT(sum, 0.0);  // the tiny run does bond parcels
+  EXPECT_NEAR(summary["agglomerates"]["agglomeration_rate"].get<double>(), sum / n, 1e-12);
 }
 
 TEST(Cli, BlowUpExitsOneAndKeepsTheFile) {
