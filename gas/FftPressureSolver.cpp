@@ -125,12 +125,15 @@ void FftPressureSolver::setCoefficients(const PressureSystem& s) {
   if (kx == Kind::NeumannDirichlet) m_direct = m_direct && uniform(bx_hi, 2.0 * cx);
   if (ky == Kind::NeumannDirichlet) m_direct = m_direct && uniform(by_hi, 2.0 * cy);
   m_singular = kx != Kind::NeumannDirichlet && ky != Kind::NeumannDirichlet;
-  if (m_tridiagonal_y) thomasFactors(cx, cy);
-  m_inv_eig.resize(m_tridiagonal_y ? 0 : static_cast<std::size_t>(m_nx) * m_ny);
-  for (int j = 0; j < m_ny && !m_tridiagonal_y; ++j) {
-    for (int i = 0; i < m_nx; ++i) {
-      const double e = cx * m_lambda_x[i] + cy * m_lambda_y[j];
-      m_inv_eig[i + nx * j] = e > 0.0 ? m_scale / e : 0.0;  // the null mode (singular case) is dropped
+  if (m_tridiagonal_y) {
+    thomasFactors(cx, cy);
+  } else {
+    m_inv_eig.resize(static_cast<std::size_t>(m_nx) * m_ny);
+    for (int j = 0; j < m_ny; ++j) {
+      for (int i = 0; i < m_nx; ++i) {
+        const double e = cx * m_lambda_x[i] + cy * m_lambda_y[j];
+        m_inv_eig[i + nx * j] = e > 0.0 ? m_scale / e : 0.0;  // the null mode (singular case) is dropped
+      }
     }
   }
   const std::size_t n = static_cast<std::size_t>(m_nx) * m_ny;

@@ -55,7 +55,7 @@ class FftPressureSolver final : public PressureSolver {
   std::vector<double> m_thomas_c, m_thomas_inv;  // per (x mode i, row j), i + nx j: c'_j and 1/denominator
   double m_thomas_cy = 0.0;                       // the y coefficient the factors were built for
   std::vector<double> m_lambda_x, m_lambda_y;
-  std::vector<double> m_inv_eig;      // 1 / (cx λx + cy λy), 0 for the null mode
+  std::vector<double> m_inv_eig;      // 1 / (cx λx + cy λy), 0 for the null mode (2D transform path only)
   double* m_buf = nullptr;            // fftw_malloc'ed work array, nx*ny
   fftw_plan m_forward = nullptr, m_backward = nullptr;
   std::vector<double> m_r, m_z, m_p, m_q;  // PCG work vectors

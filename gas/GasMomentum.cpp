@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "gas/GasSolver.hpp"
 #include "core/Simd.hpp"
+#include "gas/GasSolver.hpp"
 #include "gas/GasSolverDetail.hpp"
 
 namespace riser::gas {
@@ -106,7 +106,7 @@ RISER_SIMD_CLONES void facePass(int n, const double* __restrict g0, const double
 }  // namespace
 
 template <Convection scheme>
-RISER_SIMD_CLONES void GasSolver::assembleUWith(double dt) {
+void GasSolver::assembleUWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny, lo = m_iu_lo, hi = m_iu_hi;
   const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
   const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt, body = m_params.body_force_x * vol;
@@ -207,7 +207,7 @@ RISER_SIMD_CLONES void GasSolver::assembleUWith(double dt) {
 }
 
 template <Convection scheme>
-RISER_SIMD_CLONES void GasSolver::assembleVWith(double dt) {
+void GasSolver::assembleVWith(double dt) {
   const int nx = m_grid.nx, ny = m_grid.ny;
   const double rho = m_params.density, vol = m_vol, ax = m_ax, ay = m_ay;
   const double kx = ax / m_grid.dx, ky = ay / m_grid.dy, kt = rho * vol / dt;
