@@ -63,7 +63,19 @@ SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_
       m_pairs(seed, core::Stream::CollisionPairs, step, bin),
       m_acceptance(seed, core::Stream::CollisionAcceptance, step, bin),
       m_geometry(seed, core::Stream::CollisionGeometry, step, bin) {
-  for (std::size_t k = 0; k < m_count; ++k) m_max_weight = std::max(m_max_weight, m_weight[k]);
+  if (parcels.uniformProperties()) {  // a monodisperse phase: no pass needed
+    m_max_weight = m_weight[0];
+    m_max_diameter = m_d[0];
+    return;
+  }
+  double wmax = 0.0, dmax = 0.0;  // max is exact in any order, so the loop may vectorise
+#pragma omp simd reduction(max : wmax, dmax)
+  for (std::size_t k = 0; k < m_count; ++k) {
+    wmax = m_weight[k] > wmax ? m_weight[k] : wmax;
+    dmax = m_d[k] > dmax ? m_d[k] : dmax;
+  }
+  m_max_weight = wmax;
+  m_max_diameter = dmax;
 }
 
 double SubcellCollider::relativeSpeed(std::size_t a, std::size_t b) const {
@@ -83,9 +95,10 @@ double SubcellCollider::maxRelativeSpeed() const {
   mv *= inv;
   mw *= inv;
   double c2 = 0.0;
+#pragma omp simd reduction(max : c2)
   for (std::size_t k = 0; k < m_count; ++k) {
-    const double du = m_u[k] - mu, dv = m_v[k] - mv, dw = m_w[k] - mw;
-    c2 = std::max(c2, du * du + dv * dv + dw * dw);
+    const double du = m_u[k] - mu, dv = m_v[k] - mv, dw = m_w[k] - mw, q = du * du + dv * dv + dw * dw;
+    c2 = q > c2 ? q : c2;
   }
   // |v_a - v_b| <= |v_a - m| + |v_b - m| <= 2 max|v_k - m|; the 1e-12 guards round-off.
   return 2.0 * std::sqrt(c2) * (1.0 + 1e-12);
@@ -96,10 +109,7 @@ double SubcellCollider::crossSection(std::size_t a, std::size_t b) const {
   return core::PI * r * r;
 }
 
-double SubcellCollider::maxCrossSection() const {
-  const double d = *std::max_element(m_d, m_d + m_count);
-  return core::PI * d * d;
-}
+double SubcellCollider::maxCrossSection() const { return core::PI * m_max_diameter * m_max_diameter; }
 
 double SubcellCollider::kernel(std::size_t a, std::size_t b) const {
   return 0.5 * (m_weight[a] + m_weight[b]) * m_kernel_per_weight;

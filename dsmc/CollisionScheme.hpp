@@ -74,7 +74,7 @@ class SubcellCollider {
   std::vector<CollisionEvent>* m_events;  ///< the gas cell's event log, or nullptr when off
   std::size_t m_count;
   double m_kernel_per_weight;
-  double m_max_weight = 0.0;
+  double m_max_weight = 0.0, m_max_diameter = 0.0;
   const agglomeration::CollisionRule& m_rule;
   core::RandomStream m_pairs, m_acceptance, m_geometry;
   std::uint64_t m_collisions = 0, m_agglomerating = 0;

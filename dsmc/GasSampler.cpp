@@ -62,6 +62,8 @@ void GasSampler::bind(const gas::GasFieldView& view) {
       m_gy[k] = grad_y(i, py ? edge(jj, ny, true) : std::min(jj, ny - 1));
     }
   }
+  const auto zero = [](double g) { return g == 0.0; };
+  m_uniform_pressure = std::all_of(m_gx.begin(), m_gx.end(), zero) && std::all_of(m_gy.begin(), m_gy.end(), zero);
 }
 
 GasCellStencil GasSampler::stencil(int i, int j) const {

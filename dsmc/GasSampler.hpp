@@ -80,6 +80,8 @@ class GasSampler {
   /// The stencil of cell (i, j) (0 <= i < nx, 0 <= j < ny).
   GasCellStencil stencil(int i, int j) const;
   double porosity(std::size_t cell) const { return m_porosity[cell]; }
+  /// Every face pressure gradient is exactly zero (a quiescent box): the -V_p grad p term vanishes.
+  bool uniformPressure() const { return m_uniform_pressure; }
   double density() const { return m_density; }
   double viscosity() const { return m_viscosity; }
 
@@ -97,6 +99,7 @@ class GasSampler {
   std::vector<double> m_porosity;
   std::size_t m_u_stride = 0, m_v_stride = 0;
   double m_inv_dx = 0.0, m_inv_dy = 0.0, m_density = 0.0, m_viscosity = 0.0;
+  bool m_uniform_pressure = false;
 };
 
 }  // namespace riser::dsmc

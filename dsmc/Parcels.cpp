@@ -7,6 +7,25 @@
 
 namespace riser::dsmc {
 
+void BinLocator::bind(const Binning& binning) {
+  const core::Grid& grid = *binning.grid;
+  const int sx = binning.sx, sy = binning.sy;
+  const auto per_cell = static_cast<std::uint32_t>(binning.subcellsPerCell());
+  m_cols = grid.nx * sx;
+  m_rows = grid.ny * sy;
+  m_dx = grid.dx;
+  m_dy = grid.dy;
+  m_fsx = sx;
+  m_fsy = sy;
+  m_tx.resize(static_cast<std::size_t>(m_cols));
+  m_ty.resize(static_cast<std::size_t>(m_rows));
+  for (int gi = 0; gi < m_cols; ++gi)
+    m_tx[static_cast<std::size_t>(gi)] = static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
+  for (int gj = 0; gj < m_rows; ++gj)
+    m_ty[static_cast<std::size_t>(gj)] = static_cast<std::uint32_t>(grid.nx) * static_cast<std::uint32_t>(gj / sy) * per_cell +
+                                        static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
+}
+
 void Parcels::reserve(std::size_t n) {
   for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->reserve(n);
   m_id.reserve(n);
@@ -19,6 +38,8 @@ void Parcels::reserve(std::size_t n) {
 }
 
 std::size_t Parcels::add(const ParcelState& p) {
+  m_uniform = m_x.empty() || (m_uniform && p.diameter == m_diameter[0] && p.density == m_density[0] &&
+                              p.weight == m_weight[0]);
   m_x.push_back(p.x);
   m_y.push_back(p.y);
   m_u.push_back(p.u);
@@ -64,6 +85,7 @@ std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags) {
   for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->resize(out);
   m_id.resize(out);
   m_bin.resize(out);
+  if (out == 0) m_uniform = true;
   if (removed > 0) m_sorted = false;
   return removed;
 }
@@ -73,6 +95,7 @@ void Parcels::clear() {
   m_id.clear();
   m_bin.clear();
   m_sorted = false;
+  m_uniform = true;
 }
 
 template <class T>
@@ -96,29 +119,8 @@ void Parcels::sortByBin(const Binning& binning) {
   m_chunk_sorted.assign(static_cast<std::size_t>(n_threads), 1);
   m_perm.resize(n);
 
-  // Binning::binOf without its integer divisions: with gi, gj the global sub-cell column
-  // and row (same floating-point expression and clamps), bin = tx[gi] + ty[gj], where
-  // tx = i S + si and ty = nx j S + sx sj (S sub-cells per cell), tabulated once per sort.
-  const core::Grid& grid = *binning.grid;
-  const int sx = binning.sx, sy = binning.sy, cols = grid.nx * sx, rows = grid.ny * sy;
-  const auto per_cell = static_cast<std::uint32_t>(binning.subcellsPerCell());
-  m_bin_tx.resize(static_cast<std::size_t>(cols));
-  m_bin_ty.resize(static_cast<std::size_t>(rows));
-  for (int gi = 0; gi < cols; ++gi)
-    m_bin_tx[static_cast<std::size_t>(gi)] = static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
-  for (int gj = 0; gj < rows; ++gj)
-    m_bin_ty[static_cast<std::size_t>(gj)] =
-        static_cast<std::uint32_t>(grid.nx) * static_cast<std::uint32_t>(gj / sy) * per_cell +
-        static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
-  const std::uint32_t* tx = m_bin_tx.data();
-  const std::uint32_t* ty = m_bin_ty.data();
-  const double dx = grid.dx, dy = grid.dy, fsx = sx, fsy = sy;
-  const auto binOf = [=](double x, double y) {
-    int gi = static_cast<int>(x / dx * fsx), gj = static_cast<int>(y / dy * fsy);  // as Binning::binOf
-    gi = gi < 0 ? 0 : (gi >= cols ? cols - 1 : gi);
-    gj = gj < 0 ? 0 : (gj >= rows ? rows - 1 : gj);
-    return tx[gi] + ty[gj];
-  };
+  m_locate.bind(binning);
+  const BinLocator& binOf = m_locate;
 
   // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks, and
   // whether the chunk's bins are already non-decreasing).
@@ -128,15 +130,23 @@ void Parcels::sortByBin(const Binning& binning) {
     const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
     std::size_t* count = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
     std::fill(count, count + n_bins, std::size_t{0});
+    // Counts each run of equal bins in a register (parcels are mostly still in the order of
+    // the last sort): incrementing count[b] per parcel would chain through memory.
     std::uint32_t previous = 0;
+    std::size_t run = 0;
     bool in_order = true;
     for (std::size_t k = lo; k < hi; ++k) {
       const std::uint32_t b = binOf(m_x[k], m_y[k]);
       m_bin[k] = b;
-      ++count[b];
-      in_order = in_order && b >= previous;
-      previous = b;
+      if (b != previous) {
+        count[previous] += run;
+        run = 0;
+        in_order = in_order && b > previous;
+        previous = b;
+      }
+      ++run;
     }
+    count[previous] += run;
     m_chunk_sorted[static_cast<std::size_t>(t)] = in_order ? 1 : 0;
   }
   // Exclusive prefix over (bin, thread): chunk t's parcels of bin b follow chunk t-1's,
@@ -177,15 +187,18 @@ void Parcels::sortByBin(const Binning& binning) {
 #pragma omp barrier
     gather(m_id, m_id_scratch);
     gather(m_bin, m_bin_scratch);
+    // A monodisperse phase's diameter, density and weight are the same in every slot.
     std::vector<double>* fields[] = {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight};
-    for (std::size_t f = 0; f < 8; f += 2) {
+    const std::size_t n_fields = m_uniform ? 5 : 8;
+    for (std::size_t f = 0; f < n_fields; f += 2) {
+      const bool pair = f + 1 < n_fields;
       gather(*fields[f], m_scratch);
-      gather(*fields[f + 1], m_scratch_y);
+      if (pair) gather(*fields[f + 1], m_scratch_y);
 #pragma omp barrier
 #pragma omp single
       {
         fields[f]->swap(m_scratch);
-        fields[f + 1]->swap(m_scratch_y);
+        if (pair) fields[f + 1]->swap(m_scratch_y);
       }  // implied barrier: the swapped buffers are reused by the next pair
     }
   }

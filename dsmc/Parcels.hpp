@@ -44,6 +44,26 @@ struct Binning {
   double subcellVolume() const { return grid->cellVolume() / subcellsPerCell(); }
 };
 
+/// Binning::binOf without its integer divisions, for per-parcel loops: with gi, gj the
+/// global sub-cell column and row (same floating-point expression and clamps as binOf, so
+/// the same bin), bin = tx[gi] + ty[gj] with tx = i S + si and ty = nx j S + sx sj
+/// (S sub-cells per cell), tabulated by bind(). Allocates only when the grid grows.
+class BinLocator {
+ public:
+  void bind(const Binning& binning);
+  std::uint32_t operator()(double x, double y) const {
+    int gi = static_cast<int>(x / m_dx * m_fsx), gj = static_cast<int>(y / m_dy * m_fsy);  // as Binning::binOf
+    gi = gi < 0 ? 0 : (gi >= m_cols ? m_cols - 1 : gi);
+    gj = gj < 0 ? 0 : (gj >= m_rows ? m_rows - 1 : gj);
+    return m_tx[static_cast<std::size_t>(gi)] + m_ty[static_cast<std::size_t>(gj)];
+  }
+
+ private:
+  std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
+  double m_dx = 1.0, m_dy = 1.0, m_fsx = 1.0, m_fsy = 1.0;
+  int m_cols = 1, m_rows = 1;
+};
+
 /// Initial values of one parcel (named fields, no positional argument lists).
 struct ParcelState {
   double x = 0.0, y = 0.0;           ///< m
@@ -79,9 +99,6 @@ class Parcels {
   std::span<double> u() { return m_u; }
   std::span<double> v() { return m_v; }
   std::span<double> w() { return m_w; }
-  std::span<double> diameter() { return m_diameter; }
-  std::span<double> density() { return m_density; }
-  std::span<double> weight() { return m_weight; }
   std::span<std::uint64_t> id() { return m_id; }
   std::span<const double> x() const { return m_x; }
   std::span<const double> y() const { return m_y; }
@@ -92,6 +109,11 @@ class Parcels {
   std::span<const double> density() const { return m_density; }
   std::span<const double> weight() const { return m_weight; }
   std::span<const std::uint64_t> id() const { return m_id; }
+  /// True only if every parcel has the same diameter, density and weight (a monodisperse
+  /// phase; removing the odd parcels out does not set it again until the phase is empty).
+  /// These three fields are set only by add(), so the flag cannot go stale; the sort does
+  /// not move them while it holds.
+  bool uniformProperties() const { return m_uniform; }
 
   /// Stable counting sort by bin (positions must lie inside the domain). Threads share the
   /// histogram and the gather; the result is the serial stable order for any thread count.
@@ -119,12 +141,13 @@ class Parcels {
   std::vector<std::uint32_t> m_perm, m_bin_scratch;
   std::vector<std::size_t> m_bin_start, m_thread_offsets;
   std::vector<double> m_scratch, m_scratch_y;
-  std::vector<std::uint32_t> m_bin_tx, m_bin_ty;  ///< bin offsets per sub-cell column / row
+  BinLocator m_locate;
   std::vector<std::uint8_t> m_chunk_sorted;  ///< per thread: its chunk was already in bin order
   std::vector<std::uint64_t> m_id_scratch;
   std::size_t m_subcells = 1;
   std::uint64_t m_next_id = 0;
   bool m_sorted = false;
+  bool m_uniform = true;
 };
 
 }  // namespace riser::dsmc

@@ -62,7 +62,9 @@ namespace {
 /// z^13 (truncation < 1e-16 relative), and phi1 from it without cancellation (z phi2 < 1/4).
 /// Above, the closed forms with one fastExp: there 1 - e^-z >= 0.39 and z - 1 + e^-z >= 0.1,
 /// so the cancellation costs at most a factor 10 on e^-z's few-ulp error (< 1e-15 relative).
-inline void phiFunctions(double z, double& f1, double& f2) {
+constexpr double PHI_SERIES_BELOW = 0.5;
+
+inline void phiSeries(double z, double& f1, double& f2) {
   // Horner in -z of sum_k (-z)^k / (k + 2)!, k = 0..13.
   constexpr double INV_FACT[16] = {1.0,
                                    1.0,
@@ -83,11 +85,34 @@ inline void phiFunctions(double z, double& f1, double& f2) {
   const double mz = -z;
   double s2 = INV_FACT[15];
   for (int k = 12; k >= 0; --k) s2 = s2 * mz + INV_FACT[k + 2];
-  const double zs = z < 0.5 ? 0.5 : z;  // the closed form's argument, kept away from 0
+  f1 = 1.0 - z * s2;
+  f2 = s2;
+}
+
+inline void phiClosed(double z, double& f1, double& f2) {
+  const double zs = z < PHI_SERIES_BELOW ? PHI_SERIES_BELOW : z;  // kept away from 0
   const double one_minus_e = 1.0 - fastExp(-zs), inv = 1.0 / zs;
-  const bool small = z < 0.5;
-  f1 = small ? 1.0 - z * s2 : one_minus_e * inv;
-  f2 = small ? s2 : (zs - one_minus_e) * inv * inv;
+  f1 = one_minus_e * inv;
+  f2 = (zs - one_minus_e) * inv * inv;
+}
+
+/// Which forms a cell's parcels need: all below the switch, all above, or both (selects).
+enum class PhiForm { Series, Closed, Either };
+
+template <PhiForm Form>
+inline void phiFunctions(double z, double& f1, double& f2) {
+  if constexpr (Form == PhiForm::Series) {
+    phiSeries(z, f1, f2);
+  } else if constexpr (Form == PhiForm::Closed) {
+    phiClosed(z, f1, f2);
+  } else {
+    double s1, s2, c1, c2;
+    phiSeries(z, s1, s2);
+    phiClosed(z, c1, c2);
+    const bool small = z < PHI_SERIES_BELOW;
+    f1 = small ? s1 : c1;
+    f2 = small ? s2 : c2;
+  }
 }
 
 }  // namespace
@@ -95,12 +120,12 @@ inline void phiFunctions(double z, double& f1, double& f2) {
 // The hot loop's own evaluation, so that the tests of phi1/phi2 test what the step uses.
 double phi1(double z) {
   double f1, f2;
-  phiFunctions(z, f1, f2);
+  phiFunctions<PhiForm::Either>(z, f1, f2);
   return f1;
 }
 double phi2(double z) {
   double f1, f2;
-  phiFunctions(z, f1, f2);
+  phiFunctions<PhiForm::Either>(z, f1, f2);
   return f2;
 }
 
@@ -110,12 +135,17 @@ void ParticleMotion::CellScratch::fit(std::size_t n) {
 }
 
 ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
-    : m_drag(std::move(drag)), m_gravity(gravity) {}
+    : m_drag(std::move(drag)), m_no_drag(m_drag->name() == "none"), m_gravity(gravity) {}
 
 void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, double dt, DragExchange& exchange,
                              std::span<const double> extra_force) {
   if (!parcels.sorted()) throw std::logic_error("ParticleMotion::advance: parcels must be sorted by cell");
   m_sampler.bind(gas);
+  if (m_no_drag && extra_force.empty() && m_sampler.uniformPressure()) {
+    advanceBallistic(parcels, dt);
+    exchange.time += dt;
+    return;
+  }
   if (m_scratch.size() < static_cast<std::size_t>(omp_get_max_threads()))
     m_scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
   const std::size_t n_cells = gas.grid->cells();
@@ -139,6 +169,23 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
     exchange.pressure_y[c] += t.py;
   }
   exchange.time += dt;
+}
+
+RISER_SIMD_CLONES void ParticleMotion::advanceBallistic(Parcels& parcels, double dt) const {
+  double* x = parcels.x().data();
+  double* y = parcels.y().data();
+  double* u = parcels.u().data();
+  double* v = parcels.v().data();
+  const long n = static_cast<long>(parcels.size());
+  const double g_x = m_gravity.x(), g_y = m_gravity.y(), half_dt2 = dt * dt * 0.5;
+#pragma omp parallel for simd schedule(static)
+  for (long k = 0; k < n; ++k) {
+    const double u0 = u[k], v0 = v[k];
+    x[k] += u0 * dt + g_x * half_dt2;
+    y[k] += v0 * dt + g_y * half_dt2;
+    u[k] = u0 + g_x * dt;
+    v[k] = v0 + g_y * dt;
+  }
 }
 
 RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels& parcels, std::size_t begin, std::size_t n,
@@ -187,8 +234,9 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   double* c_jy = scratch.c_jy.data();
   double* c_du = scratch.c_du.data();
   double* c_dv = scratch.c_dv.data();
-  // One loop per case of F_v, so that neither has a branch (vectorisable).
-  const auto update = [&](auto has_extra) __attribute__((always_inline)) {
+  // One loop per case of F_v and of the phi forms the cell needs, so that none has a branch
+  // (vectorisable) and a cell whose parcels all relax slowly (or all fast) pays one form.
+  const auto update = [&](auto has_extra, auto form) __attribute__((always_inline)) {
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
       const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol, inv_m = 1.0 / m;
@@ -201,7 +249,7 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
         ay += extra[2 * k + 1] * inv_m;
       }
       double f1, f2;
-      phiFunctions(z, f1, f2);
+      phiFunctions<decltype(form)::value>(z, f1, f2);
       const double p1 = dt * f1, p2 = dt * dt * f2;
       const double rx = kk * su + ax, ry = kk * sv + ay, rw = kk * sw;
       const double u0 = u[k], v0 = v[k];
@@ -223,8 +271,23 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
       c_dv[k] = wd * v0;
     }
   };
-  if (extra != nullptr) update(std::true_type{});
-  else update(std::false_type{});
+  double z_min = 1e300, z_max = 0.0;  // min and max are exact in any order: may vectorise
+#pragma omp simd reduction(min : z_min) reduction(max : z_max)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double z = drag[k] * (1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0))) * dt;  // as in update
+    z_min = z < z_min ? z : z_min;
+    z_max = z > z_max ? z : z_max;
+  }
+  using Series = std::integral_constant<PhiForm, PhiForm::Series>;
+  using Closed = std::integral_constant<PhiForm, PhiForm::Closed>;
+  using Either = std::integral_constant<PhiForm, PhiForm::Either>;
+  const auto run = [&](auto has_extra) __attribute__((always_inline)) {
+    if (z_max < PHI_SERIES_BELOW) update(has_extra, Series{});
+    else if (z_min >= PHI_SERIES_BELOW) update(has_extra, Closed{});
+    else update(has_extra, Either{});
+  };
+  if (extra != nullptr) run(std::true_type{});
+  else run(std::false_type{});
   // 4. The cell's sums in parcel order (serial: a vectorised reduction would sum in an
   // order that depends on alignment, and so possibly on which thread ran the cell).
   double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0, px = 0.0, py = 0.0;

@@ -75,6 +75,10 @@ class ParticleMotion {
   struct CellTotals {
     double jx, jy, dsum, du, dv, px, py;
   };
+  /// No drag and no pressure gradient: free flight under gravity, x += v dt + g dt^2/2,
+  /// v += g dt, with the same rounding as advanceCell at D = 0 (phi1 = 1, phi2 = 1/2).
+  /// Nothing is exchanged with the gas.
+  void advanceBallistic(Parcels& parcels, double dt) const;
   /// Advances the n parcels from begin (one gas cell) in three vectorisable passes:
   /// gas samples and slip, one batch drag call, the exponential update with the sums.
   CellTotals advanceCell(Parcels& parcels, std::size_t begin, std::size_t n, const GasCellStencil& gas,
@@ -82,6 +86,7 @@ class ParticleMotion {
                          CellScratch& scratch) const;
 
   std::unique_ptr<DragLaw> m_drag;
+  bool m_no_drag = false;  ///< the law is `none`: with a uniform pressure, advanceBallistic
   Eigen::Vector2d m_gravity;
   GasSampler m_sampler;  ///< the frozen gas of the current step
   std::vector<CellScratch> m_scratch;  ///< one per OpenMP thread; grows, never shrinks

@@ -122,22 +122,41 @@ double PeriodicBox::granularTemperature() const {
 
 double PeriodicBox::collisionCellTemperature() const {
   const auto& p = m_phase->parcels();
-  const Binning binning = m_phase->collisions().binning();
-  std::vector<double> n(binning.bins(), 0.0), su(n), sv(n), sw(n), s2(n);
+  m_locate.bind(m_phase->collisions().binning());
+  m_moments.assign(m_phase->collisions().binning().bins(), BinMoments{0.0, 0.0, 0.0, 0.0, 0.0});
   const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  // Parcels are nearly in bin order (sorted at the start of the last step), so the sums run
+  // in registers over each run of one bin and are added to the bin when the run ends; adding
+  // straight into the bin would chain every parcel's adds through memory.
+  BinMoments run{0.0, 0.0, 0.0, 0.0, 0.0};
+  std::uint32_t run_bin = 0;
+  const auto flush = [&] {
+    BinMoments& m = m_moments[run_bin];
+    m.n += run.n;
+    m.su += run.su;
+    m.sv += run.sv;
+    m.sw += run.sw;
+    m.s2 += run.s2;
+    run = {0.0, 0.0, 0.0, 0.0, 0.0};
+  };
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const auto b = binning.binOf(x[k], y[k]);
-    n[b] += 1.0;
-    su[b] += u[k];
-    sv[b] += v[k];
-    sw[b] += w[k];
-    s2[b] += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+    const std::uint32_t b = m_locate(x[k], y[k]);
+    if (b != run_bin) {
+      flush();
+      run_bin = b;
+    }
+    run.n += 1.0;
+    run.su += u[k];
+    run.sv += v[k];
+    run.sw += w[k];
+    run.s2 += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
   }
+  flush();
   double sum = 0.0, dof = 0.0;
-  for (std::size_t b = 0; b < n.size(); ++b) {
-    if (n[b] < 2.0) continue;
-    sum += s2[b] - (su[b] * su[b] + sv[b] * sv[b] + sw[b] * sw[b]) / n[b];
-    dof += n[b] - 1.0;
+  for (const BinMoments& m : m_moments) {
+    if (m.n < 2.0) continue;
+    sum += m.s2 - (m.su * m.su + m.sv * m.sv + m.sw * m.sw) / m.n;
+    dof += m.n - 1.0;
   }
   return sum / (3.0 * dof);
 }

@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "agglomeration/CollisionRule.hpp"
 #include "dsmc/ParticlePhase.hpp"
@@ -77,6 +78,12 @@ class PeriodicBox {
   double m_time = 0.0;
   double m_fixed_dt = 0.0;
   std::uint64_t m_seed = 1;
+  /// collisionCellTemperature's per-bin sums, kept so that the per-step call allocates nothing.
+  struct BinMoments {
+    double n, su, sv, sw, s2;
+  };
+  mutable std::vector<BinMoments> m_moments;
+  mutable BinLocator m_locate;
 };
 
 }  // namespace riser::dsmc

@@ -91,29 +91,35 @@ TEST(ParticleMotion, BallisticWithoutDrag) {
   EXPECT_NEAR(p.x()[0], 5.1, 1e-14);
   EXPECT_NEAR(p.y()[0], 5.0 + 0.2 - 0.5 * core::STANDARD_GRAVITY * 0.01, 1e-14);
   EXPECT_NEAR(p.v()[0], 2.0 - core::STANDARD_GRAVITY * 0.1, 1e-14);
-  // No drag: the impulse m dv - m g dt is zero up to round-off of m dv (~1e-15 m |v|).
-  const double m = 1600.0 * core::PI * 1e-18 / 6.0;
-  EXPECT_LT(ex.total().norm(), 1e-14 * m * 2.0);
+  // No drag and a uniform pressure: nothing is exchanged (the free-flight path adds nothing).
+  EXPECT_EQ(ex.total().norm(), 0.0);
+  EXPECT_EQ(ex.totalPressure().norm(), 0.0);
+  EXPECT_EQ(ex.time, 0.1);
 }
 
 // -V_p grad p: a particle as dense as the gas in hydrostatic gas (dp/dy = -rho_g g) is
-// neutrally buoyant and stays at rest, whatever the drag.
+// neutrally buoyant and stays at rest, whatever the drag, none included (so the free-flight
+// path must not be taken when the pressure varies).
 TEST(ParticleMotion, HydrostaticPressureGradientMakesNeutralBuoyancy) {
   OwnedGas g(core::Grid::uniform(3, 5, 1.0, 1.0, 1e-6), false, false);
   const double rho_g = g.view.density, grav = core::STANDARD_GRAVITY;
   for (int j = 0; j < 5; ++j)
     for (int i = 0; i < 3; ++i) g.p[g.grid.index(i, j)] = -rho_g * grav * g.grid.yCentre(j);
-  dsmc::ParticleMotion motion(std::make_unique<dsmc::Stokes>(), {0.0, -grav});
-  dsmc::Parcels p;
-  p.add({0.5, 0.5, 0.0, 0.0, 0.0, 1e-6, rho_g, 1.0});
-  dsmc::DragExchange ex;
-  ex.resize(g.grid.cells());
-  for (int k = 0; k < 10; ++k) {
-    p.sortByBin({&g.grid, 1, 1});
-    motion.advance(p, g.view, 1e-4, ex);
+  for (const bool with_drag : {true, false}) {
+    std::unique_ptr<dsmc::DragLaw> law = std::make_unique<dsmc::NoDrag>();
+    if (with_drag) law = std::make_unique<dsmc::Stokes>();
+    dsmc::ParticleMotion motion(std::move(law), {0.0, -grav});
+    dsmc::Parcels p;
+    p.add({0.5, 0.5, 0.0, 0.0, 0.0, 1e-6, rho_g, 1.0});
+    dsmc::DragExchange ex;
+    ex.resize(g.grid.cells());
+    for (int k = 0; k < 10; ++k) {
+      p.sortByBin({&g.grid, 1, 1});
+      motion.advance(p, g.view, 1e-4, ex);
+    }
+    EXPECT_NEAR(p.v()[0], 0.0, 1e-12) << (with_drag ? "stokes" : "none");
+    EXPECT_NEAR(p.y()[0], 0.5, 1e-14) << (with_drag ? "stokes" : "none");
   }
-  EXPECT_NEAR(p.v()[0], 0.0, 1e-12);
-  EXPECT_NEAR(p.y()[0], 0.5, 1e-14);
 }
 
 // The padded sampler reproduces GasFieldView's interpolation (same stencil and formula; the

@@ -69,6 +69,51 @@ TEST(Parcels, SortMakesEachBinContiguousAndIsAStablePermutation) {
   EXPECT_EQ(total, p.size());
 }
 
+// The sort leaves a monodisperse phase's diameter, density and weight in place; every field
+// must still follow its parcel, with and without that shortcut.
+TEST(Parcels, EveryFieldFollowsItsParcelMonodisperseOrNot) {
+  const auto grid = core::Grid::uniform(6, 6, 0.6, 0.6, 1e-6);
+  for (const bool mono : {true, false}) {
+    Parcels p;
+    core::RandomStream rng(5, core::Stream::Test, 0, 0);
+    std::vector<dsmc::ParcelState> state;
+    for (std::size_t k = 0; k < 3000; ++k) {
+      const double f = mono ? 1.0 : 1.0 + rng.uniform();
+      state.push_back({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), rng.normal(), rng.normal(),
+                       rng.normal(), 1e-6 * f, 1600.0 * f, 100.0 * f});
+      p.add(state.back());
+    }
+    EXPECT_EQ(p.uniformProperties(), mono);
+    p.sortByBin(Binning{&grid, 2, 2});
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const dsmc::ParcelState& s = state[p.id()[k]];
+      ASSERT_EQ(p.x()[k], s.x);
+      ASSERT_EQ(p.y()[k], s.y);
+      ASSERT_EQ(p.u()[k], s.u);
+      ASSERT_EQ(p.v()[k], s.v);
+      ASSERT_EQ(p.w()[k], s.w);
+      ASSERT_EQ(p.diameter()[k], s.diameter);
+      ASSERT_EQ(p.density()[k], s.density);
+      ASSERT_EQ(p.weight()[k], s.weight);
+    }
+  }
+}
+
+TEST(Parcels, UniformPropertiesIsTrueOnlyWhenItHolds) {
+  Parcels p;
+  EXPECT_TRUE(p.uniformProperties());
+  p.add({0.1, 0.1, 0, 0, 0, 1e-6, 1600.0, 100.0});
+  p.add({0.2, 0.1, 0, 0, 0, 1e-6, 1600.0, 100.0});
+  EXPECT_TRUE(p.uniformProperties());
+  p.add({0.3, 0.1, 0, 0, 0, 1e-6, 1600.0, 50.0});  // another weight
+  EXPECT_FALSE(p.uniformProperties());
+  std::vector<std::uint8_t> all(3, 1);
+  p.removeFlagged(all);
+  EXPECT_TRUE(p.uniformProperties());  // empty again
+  p.add({0.3, 0.1, 0, 0, 0, 2e-6, 1600.0, 50.0});
+  EXPECT_TRUE(p.uniformProperties());
+}
+
 TEST(Parcels, SortIsIdenticalForOneAndTwoThreads) {
   const auto grid = core::Grid::uniform(10, 10, 1.0, 1.0, 1e-6);
   Parcels a = randomParcels(grid, 20000, 9), b = randomParcels(grid, 20000, 9);
