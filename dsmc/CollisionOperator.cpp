@@ -84,16 +84,28 @@ double SubcellCollider::relativeSpeed(std::size_t a, std::size_t b) const {
 }
 
 double SubcellCollider::maxRelativeSpeed() const {
-  double mu = 0.0, mv = 0.0, mw = 0.0;
-  for (std::size_t k = 0; k < m_count; ++k) {
-    mu += m_u[k];
-    mv += m_v[k];
-    mw += m_w[k];
+  // The mean in four fixed partial sums (lanes k mod 4): the same order on every thread and
+  // machine, and four independent chains instead of one (it need not be the exact mean:
+  // any centre gives a valid bound).
+  constexpr std::size_t L = 4;
+  double su[L] = {}, sv[L] = {}, sw[L] = {};
+  std::size_t k = 0;
+  for (; k + L <= m_count; k += L) {
+    for (std::size_t l = 0; l < L; ++l) {
+      su[l] += m_u[k + l];
+      sv[l] += m_v[k + l];
+      sw[l] += m_w[k + l];
+    }
+  }
+  for (std::size_t l = 0; k < m_count; ++k, ++l) {
+    su[l] += m_u[k];
+    sv[l] += m_v[k];
+    sw[l] += m_w[k];
   }
   const double inv = 1.0 / static_cast<double>(m_count);
-  mu *= inv;
-  mv *= inv;
-  mw *= inv;
+  const double mu = ((su[0] + su[1]) + (su[2] + su[3])) * inv;
+  const double mv = ((sv[0] + sv[1]) + (sv[2] + sv[3])) * inv;
+  const double mw = ((sw[0] + sw[1]) + (sw[2] + sw[3])) * inv;
   double c2 = 0.0;
 #pragma omp simd reduction(max : c2)
   for (std::size_t k = 0; k < m_count; ++k) {

@@ -13,10 +13,8 @@ void BinLocator::bind(const Binning& binning) {
   const auto per_cell = static_cast<std::uint32_t>(binning.subcellsPerCell());
   m_cols = grid.nx * sx;
   m_rows = grid.ny * sy;
-  m_dx = grid.dx;
-  m_dy = grid.dy;
-  m_fsx = sx;
-  m_fsy = sy;
+  m_per_x = sx / grid.dx;
+  m_per_y = sy / grid.dy;
   m_tx.resize(static_cast<std::size_t>(m_cols));
   m_ty.resize(static_cast<std::size_t>(m_rows));
   for (int gi = 0; gi < m_cols; ++gi)

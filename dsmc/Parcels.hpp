@@ -31,7 +31,8 @@ struct Binning {
   std::size_t bins() const { return grid->cells() * static_cast<std::size_t>(subcellsPerCell()); }
   /// Bin of a position inside the domain (clamped to the last cell/sub-cell at the far edges).
   std::uint32_t binOf(double x, double y) const {
-    const double fx = x / grid->dx * sx, fy = y / grid->dy * sy;
+    // Sub-cells per metre, then one product per coordinate (no division in per-parcel loops).
+    const double fx = x * (sx / grid->dx), fy = y * (sy / grid->dy);
     int gi = static_cast<int>(fx), gj = static_cast<int>(fy);
     gi = gi < 0 ? 0 : (gi >= grid->nx * sx ? grid->nx * sx - 1 : gi);
     gj = gj < 0 ? 0 : (gj >= grid->ny * sy ? grid->ny * sy - 1 : gj);
@@ -52,7 +53,7 @@ class BinLocator {
  public:
   void bind(const Binning& binning);
   std::uint32_t operator()(double x, double y) const {
-    int gi = static_cast<int>(x / m_dx * m_fsx), gj = static_cast<int>(y / m_dy * m_fsy);  // as Binning::binOf
+    int gi = static_cast<int>(x * m_per_x), gj = static_cast<int>(y * m_per_y);  // as Binning::binOf
     gi = gi < 0 ? 0 : (gi >= m_cols ? m_cols - 1 : gi);
     gj = gj < 0 ? 0 : (gj >= m_rows ? m_rows - 1 : gj);
     return m_tx[static_cast<std::size_t>(gi)] + m_ty[static_cast<std::size_t>(gj)];
@@ -60,7 +61,7 @@ class BinLocator {
 
  private:
   std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
-  double m_dx = 1.0, m_dy = 1.0, m_fsx = 1.0, m_fsy = 1.0;
+  double m_per_x = 1.0, m_per_y = 1.0;  ///< sx / dx and sy / dy, as Binning::binOf forms them
   int m_cols = 1, m_rows = 1;
 };
 

@@ -76,8 +76,8 @@ class ParticleMotion {
     double jx, jy, dsum, du, dv, px, py;
   };
   /// No drag and no pressure gradient: free flight under gravity, x += v dt + g dt^2/2,
-  /// v += g dt, with the same rounding as advanceCell at D = 0 (phi1 = 1, phi2 = 1/2).
-  /// Nothing is exchanged with the gas.
+  /// v += g dt, which is advanceCell at D = 0 (phi1 = 1, phi2 = 1/2) without its gas
+  /// samples and drag call. Nothing is exchanged with the gas.
   void advanceBallistic(Parcels& parcels, double dt) const;
   /// Advances the n parcels from begin (one gas cell) in three vectorisable passes:
   /// gas samples and slip, one batch drag call, the exponential update with the sums.

@@ -55,17 +55,16 @@ inline double diFelice(double rho, double mu, double d, double eps, const Voidag
   return re < 1e-300 ? stokes_limit : d_full;
 }
 
-}  // namespace
-
-double DiFelice::coefficient(const DragInput& in) const {
+/// One particle through the same ISA version as the batch (GCC cannot multiversion a
+/// virtual function): with FMA contraction in the AVX2 version, a baseline scalar call would
+/// round differently from the batch.
+RISER_SIMD_CLONES double diFeliceOne(const DragInput& in) {
   const Voidage vo(in.log_porosity);
   if (vo.near_one) return diFelice<true>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
   return diFelice<false>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
 }
 
-namespace {
-
-/// The batch loop (a free function: GCC cannot multiversion a virtual one).
+/// The batch loop (a free function, for the same reason).
 RISER_SIMD_CLONES void diFeliceBatch(const DragBatch& b, std::span<double> out) {
   const double rho = b.gas_density, mu = b.gas_viscosity, eps = b.porosity;
   const double* __restrict d = b.diameter.data();
@@ -81,6 +80,8 @@ RISER_SIMD_CLONES void diFeliceBatch(const DragBatch& b, std::span<double> out) 
 }
 
 }  // namespace
+
+double DiFelice::coefficient(const DragInput& in) const { return diFeliceOne(in); }
 
 void DiFelice::coefficients(const DragBatch& b, std::span<double> out) const { diFeliceBatch(b, out); }
 
