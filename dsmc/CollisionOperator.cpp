@@ -48,7 +48,7 @@ double carnahanStarling(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * 
 
 SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
                                  const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                                 std::uint64_t bin, std::vector<CollisionEvent>* events)
+                                 std::uint64_t bin, std::vector<CollisionEvent>* events, const StepBounds& bounds)
     : m_u(parcels.u().data() + begin),
       m_v(parcels.v().data() + begin),
       m_w(parcels.w().data() + begin),
@@ -59,6 +59,8 @@ SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_
       m_events(events),
       m_count(count),
       m_kernel_per_weight(kernel_per_weight),
+      m_speed_bound(bounds.speed),
+      m_load_limit(bounds.load_limit),
       m_rule(rule),
       m_pairs(seed, core::Stream::CollisionPairs, step, bin),
       m_acceptance(seed, core::Stream::CollisionAcceptance, step, bin),
@@ -183,6 +185,7 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
   std::uint64_t step_collisions = 0, step_agglomerating = 0;
   const auto* weight = parcels.weight().data();
   const auto* diameter = parcels.diameter().data();
+  const SubcellCollider::StepBounds bounds{speedBound(parcels), loadLimit()};
   // Reads/writes the velocities of each cell's own parcels only; counters of cell c are
   // written by the thread that owns c. No allocation.
   if (m_log_events) {
@@ -206,7 +209,7 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
       const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
       if (n < 2) continue;
       SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
-                          m_log_events ? &m_events[c] : nullptr);
+                          m_log_events ? &m_events[c] : nullptr, bounds);
       m_scheme->collideSubcell(sub);
       m_counters.collisions[c] += sub.m_collisions;
       m_counters.agglomerating[c] += sub.m_agglomerating;
@@ -217,13 +220,30 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
   }
   m_counters.total_collisions += step_collisions;
   m_counters.total_agglomerating += step_agglomerating;
-  m_last_max_load = max_load;
   warnIfOverloaded(max_load, step);
 }
 
+double CollisionOperator::loadLimit() const {
+  return m_scheme->name() == "ntc" ? m_params.warn_candidates : m_params.warn_probability;
+}
+
+double CollisionOperator::speedBound(const Parcels& parcels) {
+  const double* u = parcels.u().data();
+  const double* v = parcels.v().data();
+  const double* w = parcels.w().data();
+  const auto n = static_cast<long>(parcels.size());
+  double s2 = 0.0;  // max is exact in any order: threads and lanes give the same value
+#pragma omp parallel for simd schedule(static) reduction(max : s2)
+  for (long k = 0; k < n; ++k) {
+    const double q = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+    s2 = q > s2 ? q : s2;
+  }
+  // 2 max|v - m| <= 4 max|v|; the margin covers the round-off of both sides (~1e-15).
+  return 4.0 * std::sqrt(s2) * (1.0 + 1e-9);
+}
+
 void CollisionOperator::warnIfOverloaded(double max_load, std::uint64_t step) {
-  const bool ntc = m_scheme->name() == "ntc";
-  const double limit = ntc ? m_params.warn_candidates : m_params.warn_probability;
+  const double limit = loadLimit();
   if (max_load <= limit) return;
   // First time, then every 1000th offending step: a warning per step would drown the log.
   if (m_warned_steps++ % 1000 == 0)

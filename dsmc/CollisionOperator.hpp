@@ -65,8 +65,6 @@ class CollisionOperator {
   void resetCounters() { m_counters.reset(); }
   /// Continues a checkpointed run with its counters (per-cell arrays must have grid.cells() entries).
   void restoreCounters(const CollisionCounters& counters) { m_counters = counters; }
-  /// Largest load (per-parcel probability or NTC candidates per parcel) of the last step.
-  double lastMaxLoad() const { return m_last_max_load; }
   /// Steps in which the load exceeded its warning threshold.
   std::uint64_t warnedSteps() const { return m_warned_steps; }
   const CollisionScheme& scheme() const { return *m_scheme; }
@@ -75,15 +73,20 @@ class CollisionOperator {
   /// The events of the last collide(), per gas cell, each cell's in the order they happened.
   const std::vector<std::vector<CollisionEvent>>& events() const { return m_events; }
   const CollisionParams& params() const { return m_params; }
+  /// SubcellCollider::speedBound() of a step: 4 max_k |v_k| (1 + 1e-9), one pass over the
+  /// velocities, >= 2 max_k |v_k - m| for the mean m of any subset of the parcels.
+  static double speedBound(const Parcels& parcels);
 
  private:
   void warnIfOverloaded(double max_load, std::uint64_t step);
+  /// The load above which a step warns: NTC candidates or probability per parcel.
+  double loadLimit() const;
+
   const core::Grid* m_grid;
   CollisionParams m_params;
   std::unique_ptr<CollisionScheme> m_scheme;
   const agglomeration::CollisionRule& m_rule;
   CollisionCounters m_counters;
-  double m_last_max_load = 0.0;
   bool m_log_events = false;
   std::vector<std::vector<CollisionEvent>> m_events;
   std::uint64_t m_warned_steps = 0;

@@ -33,6 +33,13 @@ class SubcellCollider {
   /// An upper bound of |v_a - v_b| over all pairs: 2 max_k |v_k - mean| (triangle
   /// inequality), exact, O(n) and stateless, so no g_max has to be carried between steps.
   double maxRelativeSpeed() const;
+  /// A cheap upper bound of maxRelativeSpeed() shared by every sub-cell of the step,
+  /// 4 max_k |v_k| over all parcels (|v_a - m| <= |v_a| + |m| <= 2 max |v|), with a margin
+  /// for round-off: a scheme may use it to skip a sub-cell that cannot have a candidate.
+  double speedBound() const { return m_speed_bound; }
+  /// The load above which the framework warns (noteLoad); a sub-cell skipped on bounds
+  /// must have had its bound at or below it, so that the warning is unchanged.
+  double loadLimit() const { return m_load_limit; }
   /// Collision cross-section pi ((d_a + d_b)/2)^2 of the pair, m^2.
   double crossSection(std::size_t a, std::size_t b) const;
   /// Largest cross-section in the sub-cell, m^2.
@@ -61,9 +68,14 @@ class SubcellCollider {
 
  private:
   friend class CollisionOperator;
+  /// What every sub-cell of one step shares.
+  struct StepBounds {
+    double speed = 0.0;       ///< speedBound()
+    double load_limit = 0.0;  ///< loadLimit()
+  };
   SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
                   const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                  std::uint64_t bin, std::vector<CollisionEvent>* events);
+                  std::uint64_t bin, std::vector<CollisionEvent>* events, const StepBounds& bounds);
   double* m_u;
   double* m_v;
   double* m_w;
@@ -75,6 +87,7 @@ class SubcellCollider {
   std::size_t m_count;
   double m_kernel_per_weight;
   double m_max_weight = 0.0, m_max_diameter = 0.0;
+  double m_speed_bound, m_load_limit;
   const agglomeration::CollisionRule& m_rule;
   core::RandomStream m_pairs, m_acceptance, m_geometry;
   std::uint64_t m_collisions = 0, m_agglomerating = 0;

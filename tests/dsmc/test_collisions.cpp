@@ -90,6 +90,31 @@ TEST(CollisionSchemes, TwoParcelEventProbabilityIsExact) {
   }
 }
 
+// NTC skips a sub-cell when even the step's speed bound allows no candidate; that is exact
+// only if the bound covers 2 max|v_k - m| of every sub-cell, whatever its parcels.
+TEST(CollisionOperator, SpeedBoundCoversEverySubcell) {
+  core::RandomStream rng(21, core::Stream::Test, 0, 0);
+  for (int set = 0; set < 200; ++set) {
+    dsmc::Parcels p;
+    const double offset = set % 2 ? 0.0 : 10.0 * rng.normal();  // a common drift, or none
+    for (int k = 0; k < 30; ++k)
+      p.add({0.0, 0.0, offset + rng.normal(), rng.normal(), (set % 3 ? 1.0 : -1.0) * std::abs(rng.normal()), 1e-6,
+             1600.0, 1.0});
+    const double bound = dsmc::CollisionOperator::speedBound(p);
+    for (int trial = 0; trial < 20; ++trial) {  // random sub-cells (subsets of 2..30 parcels)
+      const auto m = 2 + rng.below(29);
+      std::vector<std::size_t> pick;
+      for (std::size_t k = 0; k < m; ++k) pick.push_back(rng.below(p.size()));
+      double mu = 0.0, mv = 0.0, mw = 0.0;
+      for (auto k : pick) mu += p.u()[k], mv += p.v()[k], mw += p.w()[k];
+      mu /= static_cast<double>(m), mv /= static_cast<double>(m), mw /= static_cast<double>(m);
+      double c = 0.0;
+      for (auto k : pick) c = std::max(c, std::hypot(p.u()[k] - mu, p.v()[k] - mv, p.w()[k] - mw));
+      ASSERT_GE(bound, 2.0 * c * (1.0 + 1e-12)) << set;
+    }
+  }
+}
+
 // Momentum exactly (round-off) and, for e = 1, energy conserved over many collisions; the
 // per-cell counters add up; parcel_steps counts every parcel once per step.
 TEST(CollisionOperator, ConservesMomentumAndEnergyAndCounts) {
