@@ -131,7 +131,9 @@ double phi2(double z) {
 
 void ParticleMotion::CellScratch::fit(std::size_t n) {
   if (slip.size() >= n) return;  // grows to the most crowded cell, then never again
-  for (auto* f : {&ug_x, &ug_y, &grad_x, &grad_y, &slip, &drag, &c_jx, &c_jy, &c_du, &c_dv}) f->resize(n);
+  for (auto* f : {&ug_x, &ug_y, &grad_x, &grad_y, &slip, &drag, &c_jx, &c_jy, &c_du, &c_dv, &same_d, &same_rho,
+                  &same_weight})
+    f->resize(n);
 }
 
 ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
@@ -200,6 +202,14 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   const double* d = parcels.diameter().data() + begin;
   const double* rho = parcels.density().data() + begin;
   const double* weight = parcels.weight().data() + begin;
+  if (parcels.uniformProperties()) {  // the same values, from the thread's L1-resident copy
+    std::fill_n(scratch.same_d.data(), n, d[0]);
+    std::fill_n(scratch.same_rho.data(), n, rho[0]);
+    std::fill_n(scratch.same_weight.data(), n, weight[0]);
+    d = scratch.same_d.data();
+    rho = scratch.same_rho.data();
+    weight = scratch.same_weight.data();
+  }
   const double* extra = extra_force.empty() ? nullptr : extra_force.data() + 2 * begin;
   const GasCellStencil st = gas;  // a local copy: its values stay in registers across the loop
   double* ug_x = scratch.ug_x.data();

@@ -69,6 +69,9 @@ class ParticleMotion {
   /// parcel's share of the exchange before the cell's in-order sum).
   struct CellScratch {
     std::vector<double> ug_x, ug_y, grad_x, grad_y, slip, drag, c_jx, c_jy, c_du, c_dv;
+    /// A monodisperse phase's diameter, density and weight repeated n times: the loops read
+    /// them from L1 instead of streaming three parcel arrays from memory.
+    std::vector<double> same_d, same_rho, same_weight;
     void fit(std::size_t n);
   };
   /// What one cell gives the gas (DragExchange's fields for that cell).
