@@ -9,7 +9,10 @@ the gas-step pair are two runs from the start, compared over a longer window
 [t_dev - 0.4 s, t_dev + window]. The headline statistics are compared in a table and a figure.
 
   scripts/independence_study.py [--input inputs/quickstart.yaml] [--develop 1.0]
-      [--window 0.02] [--out runs/independence] [-j 2]
+      [--window 0.02] [--out runs/independence] [-j 2] [--fresh-only] [--fresh-lead 0.4]
+
+--fresh-only runs just the gas-step pair (no developed state), for a longer window:
+e.g. --develop 1.0 --window 1.6 --fresh-lead 0.4 compares them over 0.6-2.6 s.
 
 Writes OUT/independence.{csv,md,png}. Uses /usr/bin/python3 (h5py, matplotlib).
 """
@@ -43,7 +46,6 @@ VARIANTS = [
     ("fresh: dt_g=dt_p=5e-4", {"gas.time_step": "5e-4 s", "particles.time_step": "5e-4 s",
                                "run.series_interval": "5e-4 s"}),
 ]
-FRESH_LEAD = 0.4  # s before t_dev that the fresh runs' window starts
 
 
 def is_fresh(label):
@@ -52,7 +54,7 @@ def is_fresh(label):
 
 def window_of(args, label):
     t1 = args.develop + args.window
-    return (args.develop - FRESH_LEAD if is_fresh(label) else args.develop), t1
+    return (args.develop - args.fresh_lead if is_fresh(label) else args.develop), t1
 
 
 def run(cmd, log):
@@ -129,6 +131,41 @@ def window_stats(d, t0, t1):
     }
 
 
+BATCHES = 6  # sub-windows of a fresh run, for batch-mean standard errors
+BATCHED = ("agglomerating_fraction", "wall_over_centre", "axial_velocity_wall", "axial_velocity_centre")
+
+
+def profile_stats(h, t0, t1):
+    """The run.h5-only statistics of window_stats over (t0, t1]."""
+    ts, f = h["time_series"], h["fields"]
+    t = ts["time"][:]
+    i0 = np.searchsorted(t, t0 + 1e-12) - 1
+    i1 = np.nonzero((t > t0) & (t <= t1 + 1e-12))[0][-1]
+    n_col = ts["collisions"][i1] - ts["collisions"][i0]
+    n_agg = ts["agglomerating_collisions"][i1] - ts["agglomerating_collisions"][i0]
+    ft = f["time"][:]
+    fs = (ft > t0) & (ft <= t1 + 1e-12)
+    eps = f["solids_fraction"][fs].mean(axis=0)
+    vy = f["solids_velocity_y"][fs].mean(axis=0)
+    ny, nx = eps.shape
+    mid, c = slice(ny // 4, 3 * ny // 4), slice(nx // 2 - 1, nx // 2 + 1)
+    return {
+        "agglomerating_fraction": n_agg / n_col if n_col else math.nan,
+        "wall_over_centre": 0.5 * (eps[mid, 0].mean() + eps[mid, -1].mean()) / eps[mid, c].mean(),
+        "axial_velocity_wall": float(0.5 * (vy[mid, 0].mean() + vy[mid, -1].mean())),
+        "axial_velocity_centre": float(vy[mid, c].mean()),
+    }
+
+
+def batch_errors(d, t0, t1):
+    """Standard error of each BATCHED statistic from BATCHES equal sub-windows (batch means:
+    the flow's memory is far shorter than a sub-window, so they are nearly independent)."""
+    edges = np.linspace(t0, t1, BATCHES + 1)
+    with h5py.File(os.path.join(d, "run.h5"), "r") as h:
+        b = [profile_stats(h, a, z) for a, z in zip(edges[:-1], edges[1:])]
+    return {k + "_se": float(np.std([x[k] for x in b], ddof=1) / math.sqrt(BATCHES)) for k in BATCHED}
+
+
 def write(args, rows):
     keys = list(rows[0][1].keys())
     with open(os.path.join(args.out, "independence.csv"), "w", newline="") as f:
@@ -139,11 +176,32 @@ def write(args, rows):
     with open(os.path.join(args.out, "independence.md"), "w") as f:
         f.write(f"Window {args.develop} - {args.develop + args.window} s of `{os.path.relpath(args.input, ROOT)}`, "
                 f"continued from one checkpoint at {args.develop} s; the fresh runs start from rest and are "
-                f"averaged over {args.develop - FRESH_LEAD:.2g} - {args.develop + args.window:.3g} s.\n\n")
+                f"averaged over {args.develop - args.fresh_lead:.2g} - {args.develop + args.window:.3g} s.\n\n")
         f.write("| variant | " + " | ".join(keys) + " |\n|" + "---|" * (len(keys) + 1) + "\n")
         for label, r in rows:
             f.write(f"| {label} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |\n")
-    figure(args, rows)
+    if args.fresh_only:
+        figure_gas_step(args, rows)
+    else:
+        figure(args, rows)
+
+
+def figure_gas_step(args, rows):
+    """The fresh gas-step runs: each batched statistic against the gas step, +-1 standard error."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    dt = [float(l.split("=")[-1]) for l, _ in rows]
+    fig, ax = plt.subplots(1, 4, figsize=(15, 3.6))
+    titles = {"agglomerating_fraction": "agglomerating fraction", "wall_over_centre": "ε_s wall / centre",
+              "axial_velocity_wall": "v_s wall [m/s]", "axial_velocity_centre": "v_s centre [m/s]"}
+    for a, k in zip(ax, BATCHED):
+        a.errorbar(dt, [r[k] for _, r in rows], [r[k + "_se"] for _, r in rows], fmt="o-", capsize=3)
+        a.set(xscale="log", xlabel="gas and particle step [s]", title=titles[k])
+    t0, t1 = window_of(args, rows[0][0])
+    fig.suptitle(f"gas-step runs from rest, averaged over {t0:.2g}-{t1:.3g} s (±1 s.e., {BATCHES} batch means)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "independence.png"), dpi=110)
 
 
 def figure(args, rows):
@@ -190,11 +248,20 @@ def main():
     p.add_argument("--out", default=os.path.join(ROOT, "runs", "independence"))
     p.add_argument("-j", type=int, default=2, help="variants run side by side")
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--fresh-only", action="store_true", help="only the gas-step variants (runs from rest)")
+    p.add_argument("--fresh-lead", type=float, default=0.4,
+                   help="the fresh runs' window starts this long before --develop [s]")
     args = p.parse_args()
-    base = develop(args)
+    variants = [v for v in VARIANTS if is_fresh(v[0])] if args.fresh_only else VARIANTS
+    base = None if args.fresh_only else develop(args)
     with cf.ThreadPoolExecutor(args.j) as ex:
-        done = list(ex.map(lambda v: variant(args, base, *v), VARIANTS))
-    rows = [(label, window_stats(d, *window_of(args, label))) for label, d in done]
+        done = list(ex.map(lambda v: variant(args, base, *v), variants))
+    rows = []
+    for label, d in done:
+        r = window_stats(d, *window_of(args, label))
+        if args.fresh_only:
+            r.update(batch_errors(d, *window_of(args, label)))
+        rows.append((label, r))
     write(args, rows)
     print(open(os.path.join(args.out, "independence.md")).read())
     return 0
