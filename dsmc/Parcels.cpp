@@ -24,6 +24,20 @@ void BinLocator::bind(const Binning& binning) {
                                         static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
 }
 
+RISER_SIMD_CLONES void BinLocator::locate(const double* __restrict x, const double* __restrict y, std::size_t n,
+                                           std::uint32_t* __restrict bins) const {
+  const double per_x = m_per_x, per_y = m_per_y;
+  const int last_col = m_cols - 1, last_row = m_rows - 1;
+  const std::uint32_t* __restrict tx = m_tx.data();
+  const std::uint32_t* __restrict ty = m_ty.data();
+#pragma omp simd
+  for (std::size_t k = 0; k < n; ++k) {
+    const int gi = static_cast<int>(x[k] * per_x), gj = static_cast<int>(y[k] * per_y);  // as operator()
+    const int ci = std::min(std::max(gi, 0), last_col), cj = std::min(std::max(gj, 0), last_row);
+    bins[k] = tx[ci] + ty[cj];
+  }
+}
+
 void Parcels::reserve(std::size_t n) {
   for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->reserve(n);
   m_id.reserve(n);
@@ -130,12 +144,12 @@ void Parcels::sortByBin(const Binning& binning) {
     std::fill(count, count + n_bins, std::size_t{0});
     // Counts each run of equal bins in a register (parcels are mostly still in the order of
     // the last sort): incrementing count[b] per parcel would chain through memory.
+    binOf.locate(m_x.data() + lo, m_y.data() + lo, hi - lo, m_bin.data() + lo);
     std::uint32_t previous = 0;
     std::size_t run = 0;
     bool in_order = true;
     for (std::size_t k = lo; k < hi; ++k) {
-      const std::uint32_t b = binOf(m_x[k], m_y[k]);
-      m_bin[k] = b;
+      const std::uint32_t b = m_bin[k];
       if (b != previous) {
         count[previous] += run;
         run = 0;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/Grid.hpp"
+#include "core/Simd.hpp"
 
 namespace riser::dsmc {
 
@@ -58,6 +59,8 @@ class BinLocator {
     gj = gj < 0 ? 0 : (gj >= m_rows ? m_rows - 1 : gj);
     return m_tx[static_cast<std::size_t>(gi)] + m_ty[static_cast<std::size_t>(gj)];
   }
+  /// bins[k] = (*this)(x[k], y[k]) for k < n, in a loop that vectorises (table gathers).
+  void locate(const double* x, const double* y, std::size_t n, std::uint32_t* bins) const;
 
  private:
   std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
