@@ -87,9 +87,19 @@ def runs_from(args):
         raise SystemExit("run directories need --out FIGURE.png")
     runs = []
     for spec in args.runs:
-        path, _, label = spec.partition("=")
+        path, label = split_spec(spec)
         runs.append((label or Path(path).name, Path(path) / "run.h5"))
     return runs, Path(args.out)
+
+
+def split_spec(spec):
+    """RUN_DIR[=LABEL] where RUN_DIR may itself contain '=' (sweep case names do): the
+    longest prefix before an '=' that is a directory is the path."""
+    cuts = [i for i, ch in enumerate(spec) if ch == "="]
+    for i in reversed(cuts):
+        if Path(spec[:i]).is_dir():
+            return spec[:i], spec[i + 1:]
+    return spec, ""
 
 
 def regime(runs, figure):
