@@ -31,11 +31,7 @@ RISER_SIMD_CLONES void BinLocator::locate(const double* __restrict x, const doub
   const std::uint32_t* __restrict tx = m_tx.data();
   const std::uint32_t* __restrict ty = m_ty.data();
 #pragma omp simd
-  for (std::size_t k = 0; k < n; ++k) {
-    const int gi = static_cast<int>(x[k] * per_x), gj = static_cast<int>(y[k] * per_y);  // as operator()
-    const int ci = std::min(std::max(gi, 0), last_col), cj = std::min(std::max(gj, 0), last_row);
-    bins[k] = tx[ci] + ty[cj];
-  }
+  for (std::size_t k = 0; k < n; ++k) bins[k] = lookup(x[k], y[k], per_x, per_y, last_col, last_row, tx, ty);
 }
 
 void Parcels::reserve(std::size_t n) {
@@ -142,9 +138,9 @@ void Parcels::sortByBin(const Binning& binning) {
     const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
     std::size_t* count = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
     std::fill(count, count + n_bins, std::size_t{0});
+    binOf.locate(m_x.data() + lo, m_y.data() + lo, hi - lo, m_bin.data() + lo);
     // Counts each run of equal bins in a register (parcels are mostly still in the order of
     // the last sort): incrementing count[b] per parcel would chain through memory.
-    binOf.locate(m_x.data() + lo, m_y.data() + lo, hi - lo, m_bin.data() + lo);
     std::uint32_t previous = 0;
     std::size_t run = 0;
     bool in_order = true;

@@ -12,6 +12,7 @@
 /// collisions are true 3D hard-sphere events as kinetic theory (seed 000 Eq. 19) assumes
 /// (pseudo-3D choice, docs/dsmc.md).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -54,15 +55,19 @@ class BinLocator {
  public:
   void bind(const Binning& binning);
   std::uint32_t operator()(double x, double y) const {
-    int gi = static_cast<int>(x * m_per_x), gj = static_cast<int>(y * m_per_y);  // as Binning::binOf
-    gi = gi < 0 ? 0 : (gi >= m_cols ? m_cols - 1 : gi);
-    gj = gj < 0 ? 0 : (gj >= m_rows ? m_rows - 1 : gj);
-    return m_tx[static_cast<std::size_t>(gi)] + m_ty[static_cast<std::size_t>(gj)];
+    return lookup(x, y, m_per_x, m_per_y, m_cols - 1, m_rows - 1, m_tx.data(), m_ty.data());
   }
   /// bins[k] = (*this)(x[k], y[k]) for k < n, in a loop that vectorises (table gathers).
   void locate(const double* x, const double* y, std::size_t n, std::uint32_t* bins) const;
 
  private:
+  /// The one formula: column and row as Binning::binOf forms them, clamped, then the tables.
+  static std::uint32_t lookup(double x, double y, double per_x, double per_y, int last_col, int last_row,
+                              const std::uint32_t* tx, const std::uint32_t* ty) {
+    const int gi = static_cast<int>(x * per_x), gj = static_cast<int>(y * per_y);
+    return tx[std::min(std::max(gi, 0), last_col)] + ty[std::min(std::max(gj, 0), last_row)];
+  }
+
   std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
   double m_per_x = 1.0, m_per_y = 1.0;  ///< sx / dx and sy / dy, as Binning::binOf forms them
   int m_cols = 1, m_rows = 1;

@@ -98,45 +98,24 @@ def window_stats(d, t0, t1):
     with open(os.path.join(d, "post", "summary.json")) as f:
         s = json.load(f)
     with h5py.File(os.path.join(d, "run.h5"), "r") as h:
-        ts = h["time_series"]
-        t = ts["time"][:]
-        sel = (t > t0) & (t <= t1 + 1e-12)
-        col = ts["collisions"][:]
-        agg = ts["agglomerating_collisions"][:]
-        i0 = np.searchsorted(t, t0 + 1e-12) - 1
-        i1 = np.nonzero(sel)[0][-1]
-        n_col, n_agg = col[i1] - col[i0], agg[i1] - agg[i0]
-        f = h["fields"]
-        ft = f["time"][:]
-        fs = (ft > t0) & (ft <= t1 + 1e-12)
-        eps = f["solids_fraction"][fs].mean(axis=0)      # (ny, nx)
-        theta = f["granular_temperature_subcell"][fs].mean(axis=0)
-        vy = f["solids_velocity_y"][fs].mean(axis=0)
-    ny, nx = eps.shape
-    mid = slice(ny // 4, 3 * ny // 4)                    # away from inlet and outlet
-    wall = 0.5 * (eps[mid, 0].mean() + eps[mid, -1].mean())
-    centre = eps[mid, nx // 2 - 1:nx // 2 + 1].mean()
+        r = profile_stats(h, t0, t1)
     c = s["collisions"]
     return {
-        "collisions": int(n_col),
-        "agglomerating_fraction": n_agg / n_col if n_col else math.nan,
+        "collisions": r["collisions"],
+        "agglomerating_fraction": r["agglomerating_fraction"],
         "dsmc_rate": c["dsmc_rate_per_particle"],
         "kt_rate_cell": c["kt_rate_per_particle"],
         "kt_rate_subcell": c.get("kt_rate_per_particle_subcell", math.nan),
         "mean_solids_fraction": s["profiles"]["mean_solids_fraction"],
-        "wall_over_centre": wall / centre,
-        "theta_subcell_mean": float(np.nanmean(theta[mid])),
-        "axial_velocity_wall": float(0.5 * (vy[mid, 0].mean() + vy[mid, -1].mean())),
-        "axial_velocity_centre": float(vy[mid, nx // 2 - 1:nx // 2 + 1].mean()),
+        "wall_over_centre": r["wall_over_centre"],
+        "theta_subcell_mean": r["theta_subcell_mean"],
+        "axial_velocity_wall": r["axial_velocity_wall"],
+        "axial_velocity_centre": r["axial_velocity_centre"],
     }
 
 
-BATCHES = 6  # sub-windows of a fresh run, for batch-mean standard errors
-BATCHED = ("agglomerating_fraction", "wall_over_centre", "axial_velocity_wall", "axial_velocity_centre")
-
-
 def profile_stats(h, t0, t1):
-    """The run.h5-only statistics of window_stats over (t0, t1]."""
+    """The statistics over (t0, t1] that come from run.h5 alone (h an open run.h5)."""
     ts, f = h["time_series"], h["fields"]
     t = ts["time"][:]
     i0 = np.searchsorted(t, t0 + 1e-12) - 1
@@ -145,16 +124,24 @@ def profile_stats(h, t0, t1):
     n_agg = ts["agglomerating_collisions"][i1] - ts["agglomerating_collisions"][i0]
     ft = f["time"][:]
     fs = (ft > t0) & (ft <= t1 + 1e-12)
-    eps = f["solids_fraction"][fs].mean(axis=0)
+    eps = f["solids_fraction"][fs].mean(axis=0)      # (ny, nx)
+    theta = f["granular_temperature_subcell"][fs].mean(axis=0)
     vy = f["solids_velocity_y"][fs].mean(axis=0)
     ny, nx = eps.shape
-    mid, c = slice(ny // 4, 3 * ny // 4), slice(nx // 2 - 1, nx // 2 + 1)
+    mid = slice(ny // 4, 3 * ny // 4)                    # away from inlet and outlet
+    c = slice(nx // 2 - 1, nx // 2 + 1)
     return {
+        "collisions": int(n_col),
         "agglomerating_fraction": n_agg / n_col if n_col else math.nan,
         "wall_over_centre": 0.5 * (eps[mid, 0].mean() + eps[mid, -1].mean()) / eps[mid, c].mean(),
+        "theta_subcell_mean": float(np.nanmean(theta[mid])),
         "axial_velocity_wall": float(0.5 * (vy[mid, 0].mean() + vy[mid, -1].mean())),
         "axial_velocity_centre": float(vy[mid, c].mean()),
     }
+
+
+BATCHES = 6  # sub-windows of a fresh run, for batch-mean standard errors
+BATCHED = ("agglomerating_fraction", "wall_over_centre", "axial_velocity_wall", "axial_velocity_centre")
 
 
 def batch_errors(d, t0, t1):

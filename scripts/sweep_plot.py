@@ -95,6 +95,8 @@ def runs_from(args):
 def split_spec(spec):
     """RUN_DIR[=LABEL] where RUN_DIR may itself contain '=' (sweep case names do): the
     longest prefix before an '=' that is a directory is the path."""
+    if Path(spec).is_dir():
+        return spec, ""
     cuts = [i for i, ch in enumerate(spec) if ch == "="]
     for i in reversed(cuts):
         if Path(spec[:i]).is_dir():
