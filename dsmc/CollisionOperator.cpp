@@ -8,6 +8,7 @@
 
 #include "core/Config.hpp"
 #include "core/Constants.hpp"
+#include "core/Simd.hpp"
 
 namespace riser::dsmc {
 
@@ -66,8 +67,9 @@ SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_
       m_acceptance(seed, core::Stream::CollisionAcceptance, step, bin),
       m_geometry(seed, core::Stream::CollisionGeometry, step, bin) {
   if (parcels.uniformProperties()) {  // a monodisperse phase: no pass needed
-    m_max_weight = m_weight[0];
-    m_max_diameter = m_d[0];
+    // From parcel 0, which stays in cache (this sub-cell's own entries would be a miss).
+    m_max_weight = parcels.weight()[0];
+    m_max_diameter = parcels.diameter()[0];
     return;
   }
   double wmax = 0.0, dmax = 0.0;  // max is exact in any order, so the loop may vectorise
@@ -204,6 +206,7 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
         solids += weight[k] * core::PI * diameter[k] * diameter[k] * diameter[k] / 6.0;
       g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
     }
+    std::uint64_t cell_collisions = 0, cell_agglomerating = 0;
     for (std::size_t s = 0; s < n_sub; ++s) {
       const std::size_t bin = c * n_sub + s;
       const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
@@ -211,11 +214,17 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
       SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
                           m_log_events ? &m_events[c] : nullptr, bounds);
       m_scheme->collideSubcell(sub);
-      m_counters.collisions[c] += sub.m_collisions;
-      m_counters.agglomerating[c] += sub.m_agglomerating;
-      step_collisions += sub.m_collisions;
-      step_agglomerating += sub.m_agglomerating;
+      cell_collisions += sub.m_collisions;
+      cell_agglomerating += sub.m_agglomerating;
       max_load = std::max(max_load, sub.m_max_load);
+    }
+    // Written only when there is something to add: with threads, a cache line of counters
+    // written by one core and then another costs a transfer each time.
+    if (cell_collisions > 0) {
+      m_counters.collisions[c] += cell_collisions;
+      m_counters.agglomerating[c] += cell_agglomerating;
+      step_collisions += cell_collisions;
+      step_agglomerating += cell_agglomerating;
     }
   }
   m_counters.total_collisions += step_collisions;
@@ -227,7 +236,7 @@ double CollisionOperator::loadLimit() const {
   return m_scheme->name() == "ntc" ? m_params.warn_candidates : m_params.warn_probability;
 }
 
-double CollisionOperator::speedBound(const Parcels& parcels) {
+RISER_SIMD_CLONES_WIDE double CollisionOperator::speedBound(const Parcels& parcels) {
   const double* u = parcels.u().data();
   const double* v = parcels.v().data();
   const double* w = parcels.w().data();

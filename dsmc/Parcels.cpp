@@ -24,7 +24,7 @@ void BinLocator::bind(const Binning& binning) {
                                         static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
 }
 
-RISER_SIMD_CLONES void BinLocator::locate(const double* __restrict x, const double* __restrict y, std::size_t n,
+RISER_SIMD_CLONES_WIDE void BinLocator::locate(const double* __restrict x, const double* __restrict y, std::size_t n,
                                            std::uint32_t* __restrict bins) const {
   const double per_x = m_per_x, per_y = m_per_y;
   const int last_col = m_cols - 1, last_row = m_rows - 1;

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/Random.hpp"
+#include "core/Simd.hpp"
 
 namespace riser::dsmc {
 namespace {
@@ -29,6 +30,21 @@ bool wrap(double& s, double length) {
 void rebound(double& s, double& v_n, double wall, double e_w) {
   s = wall - e_w * (s - wall);
   v_n = -e_w * v_n;
+}
+
+/// Flags (1) the parcels not inside [0, width) x [0, height) and counts them: one vectorised
+/// pass over x and y, as nearly every parcel is inside and needs nothing.
+RISER_SIMD_CLONES_WIDE std::size_t flagOutside(const double* __restrict x, const double* __restrict y, std::size_t n,
+                                          double width, double height, std::uint8_t* __restrict flag) {
+  std::size_t outside = 0;
+#pragma omp parallel for simd schedule(static) reduction(+ : outside)
+  for (std::size_t k = 0; k < n; ++k) {
+    // Written as "not inside" so that a NaN coordinate is flagged, as the serial logic expects.
+    const bool out = !((x[k] >= 0.0) & (x[k] < width) & (y[k] >= 0.0) & (y[k] < height));
+    flag[k] = out;
+    outside += out;
+  }
+  return outside;
 }
 
 }  // namespace
@@ -64,12 +80,16 @@ void ParticleBoundaries::apply(Parcels& parcels) {
   const BoundaryKind bottom = m_sides.bottom.kind, top = m_sides.top.kind;
   m_leaving.resize(n);
   std::uint8_t* leaving_flag = m_leaving.data();
+  m_removed_ids.clear();
+  if (flagOutside(x, y, n, width, height, leaving_flag) == 0) return;
   std::size_t leaving = 0;
   bool crossed_twice = false;
-  // Each parcel on its own (parallel, static): wrap or rebound, or flag it as leaving.
-  // Only integer counts are reduced here, so the result does not depend on the threads.
+  // Each parcel outside on its own (parallel, static): wrap or rebound, or flag it as
+  // leaving; the flag of "outside" becomes that of "leaving". Only integer counts are
+  // reduced here, so the result does not depend on the threads.
 #pragma omp parallel for schedule(static) reduction(+ : leaving) reduction(|| : crossed_twice)
   for (std::size_t k = 0; k < n; ++k) {
+    if (!leaving_flag[k]) continue;
     std::uint8_t flag = 0;
     if (periodic_x) crossed_twice = !wrap(x[k], width) || crossed_twice;
     else if (x[k] < 0.0) rebound(x[k], u[k], 0.0, e_w);
@@ -89,7 +109,6 @@ void ParticleBoundaries::apply(Parcels& parcels) {
   }
   if (crossed_twice)
     throw std::runtime_error("parcel crossed a periodic box more than once in one step: time step too large");
-  m_removed_ids.clear();
   if (leaving == 0) return;
   // The leavers in index order (serial: the mass sum has one fixed order).
   const auto ids = parcels.id();

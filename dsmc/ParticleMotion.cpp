@@ -131,8 +131,8 @@ double phi2(double z) {
 
 void ParticleMotion::CellScratch::fit(std::size_t n) {
   if (slip.size() >= n) return;  // grows to the most crowded cell, then never again
-  for (auto* f : {&ug_x, &ug_y, &grad_x, &grad_y, &slip, &drag, &c_jx, &c_jy, &c_du, &c_dv, &same_d, &same_rho,
-                  &same_weight})
+  for (auto* f : {&ug_x, &ug_y, &grad_x, &grad_y, &slip, &drag, &c_jx, &c_jy, &c_du, &c_dv, &inv_m, &same_d,
+                  &same_rho, &same_weight})
     f->resize(n);
 }
 
@@ -173,7 +173,7 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
   exchange.time += dt;
 }
 
-RISER_SIMD_CLONES void ParticleMotion::advanceBallistic(Parcels& parcels, double dt) const {
+RISER_SIMD_CLONES_WIDE void ParticleMotion::advanceBallistic(Parcels& parcels, double dt) const {
   double* x = parcels.x().data();
   double* y = parcels.y().data();
   double* u = parcels.u().data();
@@ -190,7 +190,7 @@ RISER_SIMD_CLONES void ParticleMotion::advanceBallistic(Parcels& parcels, double
   }
 }
 
-RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels& parcels, std::size_t begin, std::size_t n,
+RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels& parcels, std::size_t begin, std::size_t n,
                                                        const GasCellStencil& gas, double porosity, double dt,
                                                        std::span<const double> extra_force,
                                                        CellScratch& scratch) const {
@@ -203,9 +203,11 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   const double* rho = parcels.density().data() + begin;
   const double* weight = parcels.weight().data() + begin;
   if (parcels.uniformProperties()) {  // the same values, from the thread's L1-resident copy
-    std::fill_n(scratch.same_d.data(), n, d[0]);
-    std::fill_n(scratch.same_rho.data(), n, rho[0]);
-    std::fill_n(scratch.same_weight.data(), n, weight[0]);
+    // Read from parcel 0, which stays in cache: this cell's own entries are a cache miss
+    // per array and cell (the arrays are not streamed through when monodisperse).
+    std::fill_n(scratch.same_d.data(), n, parcels.diameter()[0]);
+    std::fill_n(scratch.same_rho.data(), n, parcels.density()[0]);
+    std::fill_n(scratch.same_weight.data(), n, parcels.weight()[0]);
     d = scratch.same_d.data();
     rho = scratch.same_rho.data();
     weight = scratch.same_weight.data();
@@ -218,6 +220,13 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   double* grad_y = scratch.grad_y.data();
   double* slip = scratch.slip.data();
   double* drag = scratch.drag.data();
+  double* inv_mass = scratch.inv_m.data();
+  if (parcels.uniformProperties()) {
+    std::fill_n(inv_mass, n, 1.0 / (rho[0] * (core::PI * d[0] * d[0] * d[0] / 6.0)));
+  } else {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) inv_mass[k] = 1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0));
+  }
 
   // 1. Gas at each parcel and the slip speed (reads x, y, u, v, w; writes scratch).
 #pragma omp simd
@@ -249,7 +258,7 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   const auto update = [&](auto has_extra, auto form) __attribute__((always_inline)) {
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
-      const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol, inv_m = 1.0 / m;
+      const double vol = core::PI * d[k] * d[k] * d[k] / 6.0, m = rho[k] * vol, inv_m = inv_mass[k];
       const double su = ug_x[k] - u[k], sv = ug_y[k] - v[k], sw = -w[k];
       const double kk = drag[k] * inv_m, z = kk * dt;
       // Frozen non-drag acceleration: gravity, pressure gradient (seed 000 Eq. 6), F_v.
@@ -284,7 +293,7 @@ RISER_SIMD_CLONES ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels
   double z_min = 1e300, z_max = 0.0;  // min and max are exact in any order: may vectorise
 #pragma omp simd reduction(min : z_min) reduction(max : z_max)
   for (std::size_t k = 0; k < n; ++k) {
-    const double z = drag[k] * (1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0))) * dt;  // as in update
+    const double z = drag[k] * inv_mass[k] * dt;  // as in update
     z_min = z < z_min ? z : z_min;
     z_max = z > z_max ? z : z_max;
   }

@@ -8,7 +8,7 @@
 namespace riser::dsmc {
 namespace {
 
-/// What di_felice needs of the cell's porosity, computed once per cell.
+/// What di_felice needs of the cell's porosity (and 1 / mu), computed once per cell.
 struct Voidage {
   double log_eps;   ///< ln eps
   double eps_low;   ///< eps^(1 - 3.7), the voidage power of the Re -> 0 limit
@@ -17,11 +17,13 @@ struct Voidage {
   /// eps_base exp(0.65 E ln eps), E = exp(-(1.5 - log10 Re)^2 / 2) <= 1, and the exp of an
   /// argument below 1e-3 is its Taylor series to x^5 (truncation x^6/720 < 2e-21).
   bool near_one;
-  explicit Voidage(double log_porosity)
+  double inv_mu;  ///< 1 / mu: a multiplication per parcel instead of a division
+  Voidage(double log_porosity, double mu)
       : log_eps(log_porosity),
         eps_low(fastExp((1.0 - 3.7) * log_porosity)),
         eps_base(fastExp((2.0 - 3.7) * log_porosity)),
-        near_one(std::abs(0.65 * log_porosity) < 1e-3) {}
+        near_one(std::abs(0.65 * log_porosity) < 1e-3),
+        inv_mu(1.0 / mu) {}
 };
 
 /// D of one particle. Branch-free (selects), so that the batch loop vectorises; scalar and
@@ -31,7 +33,7 @@ template <bool NearOne>
 inline double diFelice(double rho, double mu, double d, double eps, const Voidage& vo, double slip) {
   const double log_eps = vo.log_eps, eps_low = vo.eps_low;
   const double rho_d_slip = rho * d * slip;
-  const double re = eps * (rho_d_slip / mu);  // superficial Reynolds number
+  const double re = eps * (rho_d_slip * vo.inv_mu);  // superficial Reynolds number
   // Re -> 0: c_d0 |U| -> 23.04 mu / (rho d eps) and delta -> 3.7, so D -> 0.96 (3 pi mu d)
   // eps^(1 - 3.7); that limit is used at zero slip, where Eq. (8) is 0 * infinity.
   const double stokes_limit = 0.96 * 3.0 * core::PI * mu * d * eps_low;
@@ -58,20 +60,20 @@ inline double diFelice(double rho, double mu, double d, double eps, const Voidag
 /// One particle through the same ISA version as the batch (GCC cannot multiversion a
 /// virtual function): with FMA contraction in the AVX2 version, a baseline scalar call would
 /// round differently from the batch.
-RISER_SIMD_CLONES double diFeliceOne(const DragInput& in) {
-  const Voidage vo(in.log_porosity);
+RISER_SIMD_CLONES_WIDE double diFeliceOne(const DragInput& in) {
+  const Voidage vo(in.log_porosity, in.gas_viscosity);
   if (vo.near_one) return diFelice<true>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
   return diFelice<false>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
 }
 
 /// The batch loop (a free function, for the same reason).
-RISER_SIMD_CLONES void diFeliceBatch(const DragBatch& b, std::span<double> out) {
+RISER_SIMD_CLONES_WIDE void diFeliceBatch(const DragBatch& b, std::span<double> out) {
   const double rho = b.gas_density, mu = b.gas_viscosity, eps = b.porosity;
   const double* __restrict d = b.diameter.data();
   const double* __restrict slip = b.slip.data();
   double* __restrict o = out.data();
   const std::size_t n = out.size();
-  const Voidage vo(b.log_porosity);
+  const Voidage vo(b.log_porosity, mu);
   if (vo.near_one) {
     for (std::size_t k = 0; k < n; ++k) o[k] = diFelice<true>(rho, mu, d[k], eps, vo, slip[k]);
   } else {
