@@ -202,15 +202,21 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Pa
   const double* d = parcels.diameter().data() + begin;
   const double* rho = parcels.density().data() + begin;
   const double* weight = parcels.weight().data() + begin;
+  double* inv_mass = scratch.inv_m.data();  // 1 / m: one division per parcel, or per cell
   if (parcels.uniformProperties()) {  // the same values, from the thread's L1-resident copy
     // Read from parcel 0, which stays in cache: this cell's own entries are a cache miss
     // per array and cell (the arrays are not streamed through when monodisperse).
-    std::fill_n(scratch.same_d.data(), n, parcels.diameter()[0]);
-    std::fill_n(scratch.same_rho.data(), n, parcels.density()[0]);
+    const double d0 = parcels.diameter()[0], rho0 = parcels.density()[0];
+    std::fill_n(scratch.same_d.data(), n, d0);
+    std::fill_n(scratch.same_rho.data(), n, rho0);
     std::fill_n(scratch.same_weight.data(), n, parcels.weight()[0]);
+    std::fill_n(inv_mass, n, 1.0 / (rho0 * (core::PI * d0 * d0 * d0 / 6.0)));
     d = scratch.same_d.data();
     rho = scratch.same_rho.data();
     weight = scratch.same_weight.data();
+  } else {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) inv_mass[k] = 1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0));
   }
   const double* extra = extra_force.empty() ? nullptr : extra_force.data() + 2 * begin;
   const GasCellStencil st = gas;  // a local copy: its values stay in registers across the loop
@@ -220,13 +226,6 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Pa
   double* grad_y = scratch.grad_y.data();
   double* slip = scratch.slip.data();
   double* drag = scratch.drag.data();
-  double* inv_mass = scratch.inv_m.data();
-  if (parcels.uniformProperties()) {
-    std::fill_n(inv_mass, n, 1.0 / (rho[0] * (core::PI * d[0] * d[0] * d[0] / 6.0)));
-  } else {
-#pragma omp simd
-    for (std::size_t k = 0; k < n; ++k) inv_mass[k] = 1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0));
-  }
 
   // 1. Gas at each parcel and the slip speed (reads x, y, u, v, w; writes scratch).
 #pragma omp simd

@@ -69,7 +69,7 @@ class ParticleMotion {
   /// parcel's share of the exchange before the cell's in-order sum).
   struct CellScratch {
     std::vector<double> ug_x, ug_y, grad_x, grad_y, slip, drag, c_jx, c_jy, c_du, c_dv;
-    std::vector<double> inv_m;  ///< 1 / m of each parcel: one division per parcel, or per cell
+    std::vector<double> inv_m;  ///< 1 / m of each parcel
     /// A monodisperse phase's diameter, density and weight repeated n times: the loops read
     /// them from L1 instead of streaming three parcel arrays from memory.
     std::vector<double> same_d, same_rho, same_weight;
