@@ -203,6 +203,7 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Pa
   const double* rho = parcels.density().data() + begin;
   const double* weight = parcels.weight().data() + begin;
   double* inv_mass = scratch.inv_m.data();  // 1 / m: one division per parcel, or per cell
+  const auto inverse_mass = [](double dk, double rk) { return 1.0 / (rk * (core::PI * dk * dk * dk / 6.0)); };
   if (parcels.uniformProperties()) {  // the same values, from the thread's L1-resident copy
     // Read from parcel 0, which stays in cache: this cell's own entries are a cache miss
     // per array and cell (the arrays are not streamed through when monodisperse).
@@ -210,13 +211,13 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Pa
     std::fill_n(scratch.same_d.data(), n, d0);
     std::fill_n(scratch.same_rho.data(), n, rho0);
     std::fill_n(scratch.same_weight.data(), n, parcels.weight()[0]);
-    std::fill_n(inv_mass, n, 1.0 / (rho0 * (core::PI * d0 * d0 * d0 / 6.0)));
+    std::fill_n(inv_mass, n, inverse_mass(d0, rho0));
     d = scratch.same_d.data();
     rho = scratch.same_rho.data();
     weight = scratch.same_weight.data();
   } else {
 #pragma omp simd
-    for (std::size_t k = 0; k < n; ++k) inv_mass[k] = 1.0 / (rho[k] * (core::PI * d[k] * d[k] * d[k] / 6.0));
+    for (std::size_t k = 0; k < n; ++k) inv_mass[k] = inverse_mass(d[k], rho[k]);
   }
   const double* extra = extra_force.empty() ? nullptr : extra_force.data() + 2 * begin;
   const GasCellStencil st = gas;  // a local copy: its values stay in registers across the loop

@@ -8,8 +8,8 @@
 namespace riser::dsmc {
 namespace {
 
-/// What di_felice needs of the cell's porosity (and 1 / mu), computed once per cell.
-struct Voidage {
+/// What di_felice needs of the cell's porosity and of the gas, computed once per cell.
+struct CellConstants {
   double log_eps;   ///< ln eps
   double eps_low;   ///< eps^(1 - 3.7), the voidage power of the Re -> 0 limit
   double eps_base;  ///< eps^(2 - 3.7), the voidage power at delta = 3.7
@@ -18,7 +18,7 @@ struct Voidage {
   /// argument below 1e-3 is its Taylor series to x^5 (truncation x^6/720 < 2e-21).
   bool near_one;
   double inv_mu;  ///< 1 / mu: a multiplication per parcel instead of a division
-  Voidage(double log_porosity, double mu)
+  CellConstants(double log_porosity, double mu)
       : log_eps(log_porosity),
         eps_low(fastExp((1.0 - 3.7) * log_porosity)),
         eps_base(fastExp((2.0 - 3.7) * log_porosity)),
@@ -28,9 +28,9 @@ struct Voidage {
 
 /// D of one particle. Branch-free (selects), so that the batch loop vectorises; scalar and
 /// batch calls share it and agree bit for bit. NearOne: the series form of the voidage
-/// power (see Voidage), one fastExp fewer per parcel.
+/// power (see CellConstants), one fastExp fewer per parcel.
 template <bool NearOne>
-inline double diFelice(double rho, double mu, double d, double eps, const Voidage& vo, double slip) {
+inline double diFelice(double rho, double mu, double d, double eps, const CellConstants& vo, double slip) {
   const double log_eps = vo.log_eps, eps_low = vo.eps_low;
   const double rho_d_slip = rho * d * slip;
   const double re = eps * (rho_d_slip * vo.inv_mu);  // superficial Reynolds number
@@ -61,7 +61,7 @@ inline double diFelice(double rho, double mu, double d, double eps, const Voidag
 /// virtual function): with FMA contraction in the AVX2 version, a baseline scalar call would
 /// round differently from the batch.
 RISER_SIMD_CLONES_WIDE double diFeliceOne(const DragInput& in) {
-  const Voidage vo(in.log_porosity, in.gas_viscosity);
+  const CellConstants vo(in.log_porosity, in.gas_viscosity);
   if (vo.near_one) return diFelice<true>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
   return diFelice<false>(in.gas_density, in.gas_viscosity, in.diameter, in.porosity, vo, in.slip);
 }
@@ -73,7 +73,7 @@ RISER_SIMD_CLONES_WIDE void diFeliceBatch(const DragBatch& b, std::span<double> 
   const double* __restrict slip = b.slip.data();
   double* __restrict o = out.data();
   const std::size_t n = out.size();
-  const Voidage vo(b.log_porosity, mu);
+  const CellConstants vo(b.log_porosity, mu);
   if (vo.near_one) {
     for (std::size_t k = 0; k < n; ++k) o[k] = diFelice<true>(rho, mu, d[k], eps, vo, slip[k]);
   } else {
