@@ -38,11 +38,11 @@ using ParcelId = std::int64_t;
 
 /// The `agglomeration.tracking` section.
 struct TrackingParams {
-  bool enabled = true;               ///< record bonds at all
-  bool move_as_one_body = false;     ///< bonded parcels move as one body (used by dsmc/)
-  double fractal_dimension = 1.8;    ///< D_f (DLCA, Sorensen 2001)
-  double fractal_prefactor = 1.3;    ///< k_f (DLCA, Sorensen 2001)
-  double break_separation = 1.0;     ///< rule 4, in sub-cell diagonals (0: never)
+  bool enabled = true;             ///< record bonds at all
+  bool move_as_one_body = false;   ///< bonded parcels move as one body (used by dsmc/)
+  double fractal_dimension = 1.8;  ///< D_f (DLCA, Sorensen 2001)
+  double fractal_prefactor = 1.3;  ///< k_f (DLCA, Sorensen 2001)
+  double break_separation = 1.0;   ///< rule 4, in sub-cell diagonals (0: never)
   /// Reads `tracking: {enabled, move_as_one_body, fractal_dimension, fractal_prefactor,
   /// break_separation}` from the agglomeration section.
   static TrackingParams fromYaml(const core::Node& agglomeration_section);
@@ -57,7 +57,8 @@ struct AgglomerateBody {
 /// d_eff = d (n/k_f)^{1/D_f}, the gyration diameter from the fractal scaling
 /// n = k_f (R_g/a)^{D_f} (Forrest & Witten 1979; Sorensen, Aerosol Sci. Technol. 35 (2001) 648),
 /// and d for n = 1. Mass n m_1. The caller decides when to use it (move_as_one_body).
-AgglomerateBody fractalBody(const TrackingParams& params, double primary_diameter, double primary_mass, std::size_t n);
+AgglomerateBody fractalBody(const TrackingParams& params, double primary_diameter, double primary_mass,
+                            std::size_t n);
 
 /// Bond graph of parcels with union-find membership.
 class AgglomerateTracker {
@@ -103,8 +104,13 @@ class AgglomerateTracker {
   /// position of ids[k]. Positions are gathered per slot first, so a bond costs one memory
   /// access. The check runs on OpenMP threads and the removal serially in slot order, so the
   /// outcome does not depend on the thread count.
+  /// slot_hints (optional, one per id): the caller's cache of each parcel's slot, from the
+  /// last call; any value is allowed, wrong ones are detected and corrected, so only speed
+  /// depends on it. The id -> slot table is a cache miss per parcel (ids are scattered in
+  /// the caller's order) where a hint reads the slot's id, and slots follow that order.
   template <class Ids, class PositionAt, class Stretched>
-  std::size_t breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched);
+  std::size_t breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched,
+                           std::span<std::uint32_t> slot_hints = {});
   /// Renumbers the internal slots in the order of `ids` (tracked parcels missing from it go
   /// last) and lays the bond lists out afresh in that order. Given the caller's storage order
   /// (sorted by cell), bonded parcels, which are near each other in space, become near each
@@ -115,13 +121,13 @@ class AgglomerateTracker {
 
  private:
   using Slot = std::uint32_t;
-  Slot slotOf(ParcelId id);             ///< registers when unknown
+  Slot slotOf(ParcelId id);                  ///< registers when unknown
   const Slot* findSlot(ParcelId id) const {  ///< nullptr when untracked
     if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
     const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
     return *s == NO_SLOT ? nullptr : s;
   }
-  Slot root(Slot s) const;              ///< find with path halving; rebuilds if stale
+  Slot root(Slot s) const;  ///< find with path halving; rebuilds if stale
   Slot findRoot(Slot s) const;
   void unite(Slot a, Slot b) const;
   void rebuild() const;
@@ -132,11 +138,11 @@ class AgglomerateTracker {
   /// Slot of each parcel id, NO_SLOT when untracked. Dense: dsmc/ and dem/ number parcels
   /// 0, 1, 2, ..., and a lookup here is on every collision and every label query.
   std::vector<Slot> m_slot_of_id;
-  std::size_t m_parcels = 0;  ///< tracked parcels
-  std::vector<ParcelId> m_id;                 ///< per slot
-  std::vector<bool> m_live;                   ///< per slot
-  std::vector<std::vector<Slot>> m_bonds;     ///< per slot: bonded partners (capacity reused)
-  std::vector<Slot> m_free;                   ///< recycled slots
+  std::size_t m_parcels = 0;               ///< tracked parcels
+  std::vector<ParcelId> m_id;              ///< per slot
+  std::vector<bool> m_live;                ///< per slot
+  std::vector<std::vector<Slot>> m_bonds;  ///< per slot: bonded partners (capacity reused)
+  std::vector<Slot> m_free;                ///< recycled slots
   std::size_t m_bond_count = 0;
   // Union-find over slots; mutable because queries compress paths and rebuild lazily.
   mutable std::vector<Slot> m_parent;
@@ -144,25 +150,37 @@ class AgglomerateTracker {
   mutable std::vector<ParcelId> m_min_id;     ///< smallest member id at roots
   mutable bool m_stale = false;
   mutable std::vector<std::pair<ParcelId, ParcelId>> m_scratch;  ///< (root min id, id) for agglomerates()
-  std::vector<Point> m_point;           ///< per slot, scratch of breakBondsIf
+  std::vector<Point> m_point;                                    ///< per slot, scratch of breakBondsIf
   std::vector<std::uint8_t> m_flagged;  ///< per slot: has a stretched bond (breakBondsIf)
 };
 
 template <class Ids, class PositionAt, class Stretched>
-std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched) {
+std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched,
+                                             std::span<std::uint32_t> slot_hints) {
   const auto slots = static_cast<std::int64_t>(m_bonds.size());
   const auto n = static_cast<std::int64_t>(std::size(ids));
+  const bool hinted = !slot_hints.empty();
+  if (hinted && slot_hints.size() != std::size(ids))
+    throw std::invalid_argument("AgglomerateTracker::breakBondsIf: one slot hint per id");
   m_point.resize(m_bonds.size());
   m_flagged.assign(m_bonds.size(), 0);
   std::size_t found = 0;
 #pragma omp parallel for schedule(static) reduction(+ : found)
   for (std::int64_t k = 0; k < n; ++k) {
-    if (const Slot* s = findSlot(static_cast<ParcelId>(ids[k]))) {
-      m_point[*s] = position_at(k);
+    const auto id = static_cast<ParcelId>(ids[k]);
+    Slot s = hinted ? slot_hints[static_cast<std::size_t>(k)] : NO_SLOT;
+    if (s >= m_id.size() || m_id[s] != id || !m_live[s]) {  // no hint, or a stale one
+      const Slot* f = findSlot(id);
+      s = f ? *f : NO_SLOT;
+      if (hinted) slot_hints[static_cast<std::size_t>(k)] = s;
+    }
+    if (s != NO_SLOT) {
+      m_point[s] = position_at(k);
       ++found;
     }
   }
-  if (found != m_parcels) throw std::logic_error("AgglomerateTracker::breakBondsIf: a tracked parcel is not in ids");
+  if (found != m_parcels)
+    throw std::logic_error("AgglomerateTracker::breakBondsIf: a tracked parcel is not in ids");
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < slots; ++s) {
     if (!m_live[s]) continue;

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
 #include <omp.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <csignal>
@@ -21,6 +21,7 @@
 #include "app/Simulation.hpp"
 #include "app/Sweep.hpp"
 #include "core/RunOutput.hpp"
+#include "dsmc/ParticlePhase.hpp"
 #include "postproc/RunPost.hpp"
 
 namespace riser::app {
@@ -48,10 +49,40 @@ std::shared_ptr<spdlog::logger> runLogger(const fs::path& dir) {
 
 void writeRunAttributes(core::RunOutput& out, const Case& c) {
   const auto& p = c.particles;
-  out.attributes("particles", {{"diameter", p.diameter}, {"density", p.density}, {"real_per_parcel", p.real_per_parcel},
-                               {"restitution", p.restitution}, {"wall_restitution", p.wall_restitution},
+  out.attributes("particles", {{"diameter", p.diameter},
+                               {"density", p.density},
+                               {"real_per_parcel", p.real_per_parcel},
+                               {"restitution", p.restitution},
+                               {"wall_restitution", p.wall_restitution},
                                {"time_step", p.time_step}});
-  out.attributes("gas", {{"density", c.gas.density}, {"viscosity", c.gas.viscosity}, {"time_step", c.gas.time_step}});
+  out.attributes(
+      "gas", {{"density", c.gas.density}, {"viscosity", c.gas.viscosity}, {"time_step", c.gas.time_step}});
+}
+
+/// Where this invocation's wall time went: the parts of the gas step, and the DSMC stages.
+nlohmann::json wallTimeJson(const WallTimes& w, const Simulation& sim) {
+  nlohmann::json j = {
+      {"particles", w.particles}, {"coupling", w.coupling}, {"gas", w.gas}, {"output", w.output}};
+  if (const dsmc::ParticlePhase* phase = sim.particles().dsmcPhase()) {
+    const auto& s = phase->stageTimes();
+    j["particle_stages"] = {{"sort", s.sort},         {"collide", s.collide}, {"bonds", s.bonds},
+                            {"cohesion", s.cohesion}, {"push", s.push},       {"walls", s.walls},
+                            {"inject", s.inject}};
+  }
+  return j;
+}
+
+std::string wallTimeText(const WallTimes& w, const Simulation& sim) {
+  std::string text = fmt::format("wall time by part: particles {:.1f} s", w.particles);
+  if (const dsmc::ParticlePhase* phase = sim.particles().dsmcPhase()) {
+    const auto& s = phase->stageTimes();
+    text += fmt::format(
+        " (sort {:.1f}, collide {:.1f}, bonds {:.1f}, cohesion {:.1f}, push {:.1f}, walls {:.1f}, "
+        "inject {:.1f})",
+        s.sort, s.collide, s.bonds, s.cohesion, s.push, s.walls, s.inject);
+  }
+  return text +
+         fmt::format(", coupling {:.1f} s, gas {:.1f} s, output {:.1f} s", w.coupling, w.gas, w.output);
 }
 
 nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, const Simulation& sim,
@@ -70,11 +101,13 @@ nlohmann::json summaryJson(const Case& c, const Derived& d, const RunTotals& t, 
   j["parcels_initial"] = b.initial;
   j["parcels_injected"] = b.injected;
   j["parcels_exited"] = b.exited_top + b.exited_bottom;
-  j["particle_balance_error"] = static_cast<double>(b.expectedResident()) - static_cast<double>(sim.parcels().size());
+  j["particle_balance_error"] =
+      static_cast<double>(b.expectedResident()) - static_cast<double>(sim.parcels().size());
   j["collisions"] = t.collisions;
   j["agglomerating_collisions"] = t.agglomerating;
   j["agglomerating_fraction"] = t.collisions ? static_cast<double>(t.agglomerating) / t.collisions : 0.0;
   j["mean_solids_fraction"] = t.mean_solids_fraction;
+  j["wall_time_by_part_s"] = wallTimeJson(t.times, sim);
   for (const auto& line : d.lines()) j["derived"][line.name] = line.value;
   j["bond_number"] = d.bond_number;
   j["agglomerate_number"] = d.agglomerate_number;
@@ -90,7 +123,7 @@ int commandRun(const RunOptions& options) {
   // A restart continues RUN_DIR from its checkpoint with the configuration the run resolved
   // (config.yaml), plus any --set (e.g. a later run.end_time).
   const bool restart = !options.restart.empty();
-  const fs::path dir = restart ? fs::path(options.restart)
+  const fs::path dir = restart               ? fs::path(options.restart)
                        : options.out.empty() ? fs::path("runs") / fs::path(options.config).stem()
                                              : fs::path(options.out);
   if (restart && !fs::exists(dir / "checkpoint.h5")) {
@@ -100,8 +133,10 @@ int commandRun(const RunOptions& options) {
   // DEM keeps a contact list with tangential springs that checkpoints do not hold.
   const bool checkpoints = c.collision_model != "dem";
   if (restart && !checkpoints) {
-    throw core::ConfigError(fmt::format("--restart {}: runs with collision.model: dem have no checkpoints; "
-                                        "rerun from t = 0 (docs/dem.md)", dir.string()));
+    throw core::ConfigError(
+        fmt::format("--restart {}: runs with collision.model: dem have no checkpoints; "
+                    "rerun from t = 0 (docs/dem.md)",
+                    dir.string()));
   }
   const int threads = options.threads.value_or(c.run.threads);
   if (threads > 0) omp_set_num_threads(threads);
@@ -120,10 +155,11 @@ int commandRun(const RunOptions& options) {
   writeRunAttributes(*out, c);
   log->info("riser-dsmc {}: {} -> {}{}", RISER_VERSION, c.source, dir.string(),
             restart ? fmt::format(" (restarted at t = {:.6g} s)", sim.time()) : "");
-  log->info("grid {} x {} ({} x {} m, depth {:.3g} m), gas {} dt {:.3g} s, particles dt {:.3g} s ({} sub-steps), "
-            "{} threads, end {:.4g} s",
-            c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
-            c.particles.time_step, c.substeps(), omp_get_max_threads(), c.run.end_time);
+  log->info(
+      "grid {} x {} ({} x {} m, depth {:.3g} m), gas {} dt {:.3g} s, particles dt {:.3g} s ({} sub-steps), "
+      "{} threads, end {:.4g} s",
+      c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
+      c.particles.time_step, c.substeps(), omp_get_max_threads(), c.run.end_time);
   for (const auto& line : derived.lines()) log->info("  {} = {}", line.name, line.text());
 
   std::signal(SIGINT, onSignal);
@@ -136,17 +172,22 @@ int commandRun(const RunOptions& options) {
   } catch (const BlowUp& e) {
     log->error("run stopped: {}", e.what());
     out->finish(core::RunStatus::Failed, e.what());
-    core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, "failed").dump(2) + "\n");
+    core::writeFileAtomically(dir / "summary.json",
+                              summaryJson(c, derived, totals, sim, "failed").dump(2) + "\n");
     log->error("everything up to the last sample is kept in {}", (dir / "run.h5").string());
     return EXIT_RUN_FAILED;
   }
   if (g_stop.load()) status = "interrupted";
-  out->finish(status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
-              status == "completed" ? "" : "stopped by a signal; continue with riser run --restart " + dir.string());
-  core::writeFileAtomically(dir / "summary.json", summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
-  log->info("{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
-            status, totals.simulated_time, totals.wall_time,
-            totals.parcel_steps_per_second, totals.collisions, totals.agglomerating);
+  out->finish(
+      status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
+      status == "completed" ? "" : "stopped by a signal; continue with riser run --restart " + dir.string());
+  core::writeFileAtomically(dir / "summary.json",
+                            summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
+  log->info(
+      "{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
+      status, totals.simulated_time, totals.wall_time, totals.parcel_steps_per_second, totals.collisions,
+      totals.agglomerating);
+  log->info("{}", wallTimeText(totals.times, sim));
   if (status != "completed") {
     if (checkpoints) log->info("checkpoint written; continue with: riser run --restart {}", dir.string());
     return EXIT_RUN_FAILED;
@@ -167,17 +208,22 @@ int commandConfig(const ConfigOptions& options) {
     std::fputs(c.config.reference().c_str(), stdout);
     return EXIT_OK;
   }
-  std::printf("# Resolved configuration of %s (SI units; '# default' marks values not in the file)\n", c.source.c_str());
+  std::printf("# Resolved configuration of %s (SI units; '# default' marks values not in the file)\n",
+              c.source.c_str());
   std::fputs(c.config.resolvedYaml().c_str(), stdout);
   std::printf("\n# Derived quantities\nderived:\n");
-  for (const auto& line : Derived::of(c).lines()) std::printf("  %s: %s\n", line.name.c_str(), line.text().c_str());
+  for (const auto& line : Derived::of(c).lines())
+    std::printf("  %s: %s\n", line.name.c_str(), line.text().c_str());
   return EXIT_OK;
 }
 
 int commandHamaker(const HamakerOptions& options) {
   const auto& p = options.params;
-  if (!(p.dielectric >= 1.0 && p.refractive_index >= 1.0 && p.absorption_frequency > 0 && p.temperature > 0)) {
-    std::fprintf(stderr, "error: need dielectric >= 1, refractive index >= 1, absorption frequency > 0 Hz, temperature > 0 K\n");
+  if (!(p.dielectric >= 1.0 && p.refractive_index >= 1.0 && p.absorption_frequency > 0 &&
+        p.temperature > 0)) {
+    std::fprintf(stderr,
+                 "error: need dielectric >= 1, refractive index >= 1, absorption frequency > 0 Hz, "
+                 "temperature > 0 K\n");
     return EXIT_BAD_INPUT;
   }
   const double zero = agglomeration::lifshitzZeroFrequencyTerm(p);

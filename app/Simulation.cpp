@@ -9,14 +9,12 @@
 #include <utility>
 #include <vector>
 
-
 namespace riser::app {
 namespace {
 
 long stepsIn(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
 
 }  // namespace
-
 
 Simulation::Simulation(Case& c)
     : m_case(c),
@@ -34,11 +32,28 @@ Simulation::Simulation(Case& c)
   m_gas->setPorosity(m_porosity);
 }
 
+namespace {
+/// Adds the seconds since the last lap (or construction) to a WallTimes entry.
+class Lap {
+ public:
+  void operator()(double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - m_last).count();
+    m_last = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
+}  // namespace
+
 void Simulation::gasStep() {
   const double dt = m_case.gas.time_step;
   const std::uint64_t steps_before = m_particles->stepIndex();
   const double parcels_before = static_cast<double>(m_particles->parcels().size());
+  Lap lap;
   m_particles->advance(m_gas->view(), dt);
+  lap(m_times.particles);
   // Parcel-steps for the throughput figure: parcels at the start of the gas step times its sub-steps.
   m_parcel_steps += parcels_before * static_cast<double>(m_particles->stepIndex() - steps_before);
   m_particles->porosity(m_porosity);
@@ -46,11 +61,14 @@ void Simulation::gasStep() {
   // seed 000 Eq. (3): the gas receives minus the drag the parcels received.
   m_particles->interphaseCoupling(m_beta, m_sx, m_sy, m_case.coupling == "implicit");
   m_gas->setInterphaseCoupling(m_beta, m_sx, m_sy);
+  lap(m_times.coupling);
   try {
     m_last_gas = m_gas->advance(dt);
   } catch (const std::runtime_error& e) {
-    throw BlowUp(fmt::format("gas solver failed at step {} (t = {:.6g} s): {}", m_gas_steps, m_time, e.what()));
+    throw BlowUp(
+        fmt::format("gas solver failed at step {} (t = {:.6g} s): {}", m_gas_steps, m_time, e.what()));
   }
+  lap(m_times.gas);
   ++m_gas_steps;
   m_time = static_cast<double>(m_gas_steps) * dt;
 }
@@ -62,10 +80,11 @@ void Simulation::checkParcels() const {
     const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
     if (!(speed2 <= m_max_speed * m_max_speed)) {
       const double x = parcels.x()[k], y = parcels.y()[k];
-      throw BlowUp(fmt::format("parcel {} at (x = {:.4g} m, y = {:.4g} m, cell i = {}, j = {}) has velocity "
-                               "({:.4g}, {:.4g}, {:.4g}) m/s (limit {:.3g} m/s) at gas step {} (t = {:.6g} s)",
-                               parcels.id()[k], x, y, m_grid.column(x), m_grid.row(y), u[k], v[k], w[k],
-                               m_max_speed, m_gas_steps, m_time));
+      throw BlowUp(
+          fmt::format("parcel {} at (x = {:.4g} m, y = {:.4g} m, cell i = {}, j = {}) has velocity "
+                      "({:.4g}, {:.4g}, {:.4g}) m/s (limit {:.3g} m/s) at gas step {} (t = {:.6g} s)",
+                      parcels.id()[k], x, y, m_grid.column(x), m_grid.row(y), u[k], v[k], w[k], m_max_speed,
+                      m_gas_steps, m_time));
     }
   }
 }
@@ -82,7 +101,8 @@ Simulation::AgglomerateStats Simulation::agglomerateStats() const {
       ++singles;
       continue;
     }
-    if (m_label_count.size() <= static_cast<std::size_t>(a)) m_label_count.resize(static_cast<std::size_t>(a) + 1, 0);
+    if (m_label_count.size() <= static_cast<std::size_t>(a))
+      m_label_count.resize(static_cast<std::size_t>(a) + 1, 0);
     ++m_label_count[static_cast<std::size_t>(a)];
   }
   // P(A) = A N_a(A) / N_p (seed 002 Eq. 22, per size); a "member" count of 1 means the rest
@@ -144,20 +164,40 @@ std::vector<double> Simulation::subcellTemperature() const {
 }
 
 void Simulation::declareOutputs(core::RunOutput& out) const {
-  for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
-           {"parcels", "count"}, {"injected", "count"}, {"exited", "count"}, {"mass_in", "kg"}, {"mass_out", "kg"},
-           {"collisions", "count"}, {"agglomerating_collisions", "count"}, {"kinetic_energy", "J"},
-           {"gas_iterations", "count"}, {"gas_residual", "1"}, {"agglomerated_fraction", "1"},
-           {"agglomerates", "count"}, {"largest_agglomerate", "count"}, {"mean_agglomerate_size", "count"}}) {
+  for (const auto& [name, units] :
+       std::vector<std::pair<std::string, std::string>>{{"parcels", "count"},
+                                                        {"injected", "count"},
+                                                        {"exited", "count"},
+                                                        {"mass_in", "kg"},
+                                                        {"mass_out", "kg"},
+                                                        {"collisions", "count"},
+                                                        {"agglomerating_collisions", "count"},
+                                                        {"kinetic_energy", "J"},
+                                                        {"gas_iterations", "count"},
+                                                        {"gas_residual", "1"},
+                                                        {"agglomerated_fraction", "1"},
+                                                        {"agglomerates", "count"},
+                                                        {"largest_agglomerate", "count"},
+                                                        {"mean_agglomerate_size", "count"}}) {
     out.addSeries(name, units);
   }
-  for (const auto& [name, units] : std::vector<std::pair<std::string, std::string>>{
-           {"solids_fraction", "1"}, {"gas_velocity_x", "m/s"}, {"gas_velocity_y", "m/s"}, {"pressure", "Pa"},
-           {"parcel_count", "count"}, {"solids_velocity_x", "m/s"}, {"solids_velocity_y", "m/s"},
-           {"solids_velocity_z", "m/s"}, {"solids_velocity_var_x", "m^2/s^2"}, {"solids_velocity_var_y", "m^2/s^2"},
-           {"solids_velocity_var_z", "m^2/s^2"}, {"granular_temperature", "m^2/s^2"}, {"collisions", "count"},
-           {"agglomerating_collisions", "count"}, {"parcel_steps", "count"},
-           {"granular_temperature_subcell", "m^2/s^2"}}) {
+  for (const auto& [name, units] :
+       std::vector<std::pair<std::string, std::string>>{{"solids_fraction", "1"},
+                                                        {"gas_velocity_x", "m/s"},
+                                                        {"gas_velocity_y", "m/s"},
+                                                        {"pressure", "Pa"},
+                                                        {"parcel_count", "count"},
+                                                        {"solids_velocity_x", "m/s"},
+                                                        {"solids_velocity_y", "m/s"},
+                                                        {"solids_velocity_z", "m/s"},
+                                                        {"solids_velocity_var_x", "m^2/s^2"},
+                                                        {"solids_velocity_var_y", "m^2/s^2"},
+                                                        {"solids_velocity_var_z", "m^2/s^2"},
+                                                        {"granular_temperature", "m^2/s^2"},
+                                                        {"collisions", "count"},
+                                                        {"agglomerating_collisions", "count"},
+                                                        {"parcel_steps", "count"},
+                                                        {"granular_temperature_subcell", "m^2/s^2"}}) {
     out.addField(name, units);
   }
 }
@@ -207,7 +247,8 @@ void Simulation::writeFields(core::RunOutput& out) {
     const std::size_t c = m_grid.index(m_grid.column(x[p]), m_grid.row(y[p]));
     for (int k = 0; k < 3; ++k) var[k][c] += w[p] * (vel[k][p] - mean[k][c]) * (vel[k][p] - mean[k][c]);
   }
-  std::vector<double> theta(cells, 0.0), solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells), steps(cells);
+  std::vector<double> theta(cells, 0.0), solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells),
+      steps(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     // Unbiased sample variance: weighted sum of squares / weight x n / (n - 1).
     const double bessel = count[c] >= 2 ? count[c] / (count[c] - 1.0) : 0.0;
@@ -223,13 +264,21 @@ void Simulation::writeFields(core::RunOutput& out) {
     aggl[c] = static_cast<double>(counters.agglomerating[c]);
     steps[c] = static_cast<double>(counters.parcel_steps[c]);
   }
-  out.appendFields(m_time, {{"solids_fraction", solids}, {"gas_velocity_x", gx}, {"gas_velocity_y", gy},
-                            {"pressure", m_gas->view().pressure}, {"parcel_count", count},
-                            {"solids_velocity_x", mean[0]}, {"solids_velocity_y", mean[1]},
-                            {"solids_velocity_z", mean[2]}, {"solids_velocity_var_x", var[0]},
-                            {"solids_velocity_var_y", var[1]}, {"solids_velocity_var_z", var[2]},
-                            {"granular_temperature", theta}, {"collisions", coll},
-                            {"agglomerating_collisions", aggl}, {"parcel_steps", steps},
+  out.appendFields(m_time, {{"solids_fraction", solids},
+                            {"gas_velocity_x", gx},
+                            {"gas_velocity_y", gy},
+                            {"pressure", m_gas->view().pressure},
+                            {"parcel_count", count},
+                            {"solids_velocity_x", mean[0]},
+                            {"solids_velocity_y", mean[1]},
+                            {"solids_velocity_z", mean[2]},
+                            {"solids_velocity_var_x", var[0]},
+                            {"solids_velocity_var_y", var[1]},
+                            {"solids_velocity_var_z", var[2]},
+                            {"granular_temperature", theta},
+                            {"collisions", coll},
+                            {"agglomerating_collisions", aggl},
+                            {"parcel_steps", steps},
                             {"granular_temperature_subcell", theta_sub}});
   m_particles->resetCounters();
   double mean_solids = 0.0;
@@ -247,9 +296,13 @@ void Simulation::writeParcels(core::RunOutput& out) const {
     agglomerate[k] = static_cast<double>(labels[k]);
   }
   const AgglomerateStats stats = agglomerateStats();
-  out.appendParcels(m_time, {{"x", "m", parcels.x()}, {"y", "m", parcels.y()}, {"u", "m/s", parcels.u()},
-                             {"v", "m/s", parcels.v()}, {"w", "m/s", parcels.w()},
-                             {"diameter", "m", parcels.diameter()}, {"id", "1", ids},
+  out.appendParcels(m_time, {{"x", "m", parcels.x()},
+                             {"y", "m", parcels.y()},
+                             {"u", "m/s", parcels.u()},
+                             {"v", "m/s", parcels.v()},
+                             {"w", "m/s", parcels.w()},
+                             {"diameter", "m", parcels.diameter()},
+                             {"id", "1", ids},
                              {"agglomerate", "1", agglomerate},
                              {"size_distribution", "1", stats.size_distribution}});
 }
@@ -273,23 +326,29 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
     if (step % series_every == 0 || step % fields_every == 0) out.flush();
   };
   if (!out.resumed()) sample(0);
+  m_times = {};
   while (static_cast<long>(m_gas_steps) < end_step && !stop.load()) {
     gasStep();
+    Lap lap;
     const long step = static_cast<long>(m_gas_steps);
     if (step % series_every == 0) checkParcels();
     sample(step);
     if (!checkpoint.empty() && checkpoint_every > 0 && step % checkpoint_every == 0) {
       saveCheckpoint(checkpoint, out.written());
     }
+    lap(m_times.output);
     if (progress) progress->update(m_time, step, static_cast<long>(m_particles->parcels().size()));
   }
   if (progress) progress->done();
+  Lap lap;
   if (!checkpoint.empty()) saveCheckpoint(checkpoint, out.written());
+  lap(m_times.output);
   RunTotals t;
   t.simulated_time = m_time;
   t.wall_time = wallTime();
   const double elapsed = t.wall_time - m_wall_before;
   t.parcel_steps_per_second = elapsed > 0.0 ? (m_parcel_steps - parcel_steps_at_start) / elapsed : 0.0;
+  t.times = m_times;
   t.gas_steps = m_gas_steps;
   t.particle_steps = m_particles->stepIndex();
   t.parcel_steps = m_parcel_steps;
@@ -298,7 +357,8 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   const std::size_t half = m_solids_fraction_samples.size() / 2;
   double sum = 0.0;
   for (std::size_t k = half; k < m_solids_fraction_samples.size(); ++k) sum += m_solids_fraction_samples[k];
-  t.mean_solids_fraction = m_solids_fraction_samples.size() > half ? sum / (m_solids_fraction_samples.size() - half) : 0.0;
+  t.mean_solids_fraction =
+      m_solids_fraction_samples.size() > half ? sum / (m_solids_fraction_samples.size() - half) : 0.0;
   return t;
 }
 

@@ -20,9 +20,9 @@
 
 #include "app/Case.hpp"
 #include "app/GasPhase.hpp"
+#include "app/ParticleSolver.hpp"
 #include "core/Progress.hpp"
 #include "core/RunOutput.hpp"
-#include "app/ParticleSolver.hpp"
 
 namespace riser::app {
 
@@ -33,17 +33,27 @@ class BlowUp : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Wall time of one invocation by part of the gas step, s (the particles' own stages:
+/// dsmc::ParticlePhase::StageTimes).
+struct WallTimes {
+  double particles = 0.0;  ///< the particle sub-steps and rule 4
+  double coupling = 0.0;   ///< porosity and interphase coupling handed to the gas
+  double gas = 0.0;        ///< the gas step
+  double output = 0.0;     ///< samples, snapshots, checkpoints and the runaway check
+};
+
 /// Headline numbers of a finished run (also written to summary.json).
 struct RunTotals {
-  double simulated_time = 0.0;   ///< s
-  double wall_time = 0.0;        ///< s, summed over the run's invocations (restarts included)
+  double simulated_time = 0.0;  ///< s
+  double wall_time = 0.0;       ///< s, summed over the run's invocations (restarts included)
   std::uint64_t gas_steps = 0;
   std::uint64_t particle_steps = 0;
-  double parcel_steps = 0.0;     ///< Σ parcels over particle steps
+  double parcel_steps = 0.0;             ///< Σ parcels over particle steps
   double parcel_steps_per_second = 0.0;  ///< of this invocation: its parcel steps over its wall time
   std::uint64_t collisions = 0;
   std::uint64_t agglomerating = 0;
   double mean_solids_fraction = 0.0;  ///< domain and time average over the second half of the samples
+  WallTimes times;                    ///< of this invocation
 };
 
 class Simulation {
@@ -99,8 +109,10 @@ class Simulation {
   double m_wall_before = 0.0;  ///< wall seconds of the invocations before the last restart
   std::chrono::steady_clock::time_point m_wall_start = std::chrono::steady_clock::now();
   double wallTime() const {
-    return m_wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall_start).count();
+    return m_wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall_start).count();
   }
+  WallTimes m_times;         ///< of this invocation
   double m_max_speed = 0.0;  ///< runaway threshold, m/s
   std::vector<double> m_solids_fraction_samples;
 };

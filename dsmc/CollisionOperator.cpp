@@ -1,7 +1,8 @@
 #include "dsmc/CollisionOperator.hpp"
 
-#include <Eigen/Geometry>
+#include <omp.h>
 #include <spdlog/spdlog.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -16,13 +17,15 @@ namespace riser::dsmc {
 
 CollisionParams CollisionParams::fromYaml(const core::Node& node) {
   CollisionParams p;
-  const auto sub = node.numbers("subcells", {2.0, 2.0}, core::Range::closed(1, 64),
-                                "DSMC sub-cells per gas cell [across, along]; partners are sampled within a sub-cell");
+  const auto sub =
+      node.numbers("subcells", {2.0, 2.0}, core::Range::closed(1, 64),
+                   "DSMC sub-cells per gas cell [across, along]; partners are sampled within a sub-cell");
   if (sub.size() != 2 || sub[0] != std::floor(sub[0]) || sub[1] != std::floor(sub[1]))
     node.fail("subcells", "expected two integers [sx, sy]");
   p.subcells_x = static_cast<int>(sub[0]);
   p.subcells_y = static_cast<int>(sub[1]);
-  p.enskog = node.flag("enskog", false, "multiply the collision rate by the Carnahan-Starling g0 of the gas cell");
+  p.enskog =
+      node.flag("enskog", false, "multiply the collision rate by the Carnahan-Starling g0 of the gas cell");
   p.warn_probability = node.number("warn_probability", 0.1, core::Range::positive(),
                                    "warn when a parcel's collision probability in one step exceeds this");
   p.warn_candidates = node.number("warn_candidates", 0.5, core::Range::positive(),
@@ -47,9 +50,10 @@ double carnahanStarling(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * 
 
 // --- one sub-cell ---------------------------------------------------------------------
 
-SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
-                                 const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                                 std::uint64_t bin, std::vector<CollisionEvent>* events, const StepBounds& bounds)
+SubcellCollider::SubcellCollider(Parcels& parcels, std::size_t begin, std::size_t count,
+                                 double kernel_per_weight, const agglomeration::CollisionRule& rule,
+                                 std::uint64_t seed, std::uint64_t step, std::uint64_t bin,
+                                 std::vector<CollisionEvent>* events, const StepBounds& bounds)
     : m_u(parcels.u().data() + begin),
       m_v(parcels.v().data() + begin),
       m_w(parcels.w().data() + begin),
@@ -138,7 +142,8 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
   if (g_norm <= 0.0) return;
   const Eigen::Vector3d g_hat = g / g_norm;
   // Orthonormal pair (e1, e2) across g.
-  const Eigen::Vector3d helper = std::abs(g_hat.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d helper =
+      std::abs(g_hat.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = g_hat.cross(helper).normalized();
   const Eigen::Vector3d e2 = g_hat.cross(e1);
   // Impact parameter uniform on the disc of radius (d_a + d_b)/2 seen along g: b^2/R^2 is
@@ -173,7 +178,8 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
 // --- the loop -------------------------------------------------------------------------
 
 CollisionOperator::CollisionOperator(const core::Grid& grid, const CollisionParams& params,
-                                     std::unique_ptr<CollisionScheme> scheme, const agglomeration::CollisionRule& rule)
+                                     std::unique_ptr<CollisionScheme> scheme,
+                                     const agglomeration::CollisionRule& rule)
     : m_grid(&grid), m_params(params), m_scheme(std::move(scheme)), m_rule(rule) {
   m_counters.resize(grid.cells());
 }
@@ -194,37 +200,41 @@ void CollisionOperator::collide(Parcels& parcels, double dt, std::uint64_t seed,
     m_events.resize(n_cells);
     for (auto& e : m_events) e.clear();  // keeps the capacity: no allocation once warm
   }
-#pragma omp parallel for schedule(dynamic, 8) reduction(max : max_load) reduction(+ : step_collisions, step_agglomerating)
-  for (std::size_t c = 0; c < n_cells; ++c) {
-    const std::size_t begin = parcels.cellStart(c), count = parcels.cellCount(c);
-    m_counters.parcel_steps[c] += count;
-    if (count < 2) continue;
-    double g0 = 1.0;
-    if (m_params.enskog) {
-      double solids = 0.0;  // real solid volume in the cell
-      for (std::size_t k = begin; k < begin + count; ++k)
-        solids += weight[k] * core::PI * diameter[k] * diameter[k] * diameter[k] / 6.0;
-      g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
-    }
-    std::uint64_t cell_collisions = 0, cell_agglomerating = 0;
-    for (std::size_t s = 0; s < n_sub; ++s) {
-      const std::size_t bin = c * n_sub + s;
-      const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
-      if (n < 2) continue;
-      SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
-                          m_log_events ? &m_events[c] : nullptr, bounds);
-      m_scheme->collideSubcell(sub);
-      cell_collisions += sub.m_collisions;
-      cell_agglomerating += sub.m_agglomerating;
-      max_load = std::max(max_load, sub.m_max_load);
-    }
-    // Written only when there is something to add: with threads, a cache line of counters
-    // written by one core and then another costs a transfer each time.
-    if (cell_collisions > 0) {
-      m_counters.collisions[c] += cell_collisions;
-      m_counters.agglomerating[c] += cell_agglomerating;
-      step_collisions += cell_collisions;
-      step_agglomerating += cell_agglomerating;
+  // Each thread takes its own cells (Parcels::cellRange), the same every stage.
+#pragma omp parallel reduction(max : max_load) reduction(+ : step_collisions, step_agglomerating)
+  {
+    const auto [first, last] = parcels.cellRange(omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t c = first; c < last; ++c) {
+      const std::size_t begin = parcels.cellStart(c), count = parcels.cellCount(c);
+      m_counters.parcel_steps[c] += count;
+      if (count < 2) continue;
+      double g0 = 1.0;
+      if (m_params.enskog) {
+        double solids = 0.0;  // real solid volume in the cell
+        for (std::size_t k = begin; k < begin + count; ++k)
+          solids += weight[k] * core::PI * diameter[k] * diameter[k] * diameter[k] / 6.0;
+        g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
+      }
+      std::uint64_t cell_collisions = 0, cell_agglomerating = 0;
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        const std::size_t bin = c * n_sub + s;
+        const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
+        if (n < 2) continue;
+        SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
+                            m_log_events ? &m_events[c] : nullptr, bounds);
+        m_scheme->collideSubcell(sub);
+        cell_collisions += sub.m_collisions;
+        cell_agglomerating += sub.m_agglomerating;
+        max_load = std::max(max_load, sub.m_max_load);
+      }
+      // Written only when there is something to add: with threads, a cache line of counters
+      // written by one core and then another costs a transfer each time.
+      if (cell_collisions > 0) {
+        m_counters.collisions[c] += cell_collisions;
+        m_counters.agglomerating[c] += cell_agglomerating;
+        step_collisions += cell_collisions;
+        step_agglomerating += cell_agglomerating;
+      }
     }
   }
   m_counters.total_collisions += step_collisions;
@@ -256,9 +266,10 @@ void CollisionOperator::warnIfOverloaded(double max_load, std::uint64_t step) {
   if (max_load <= limit) return;
   // First time, then every 1000th offending step: a warning per step would drown the log.
   if (m_warned_steps++ % 1000 == 0)
-    spdlog::warn("DSMC step {}: {} reached {:.3g} > {:.3g}; reduce particles.time_step or refine sub-cells "
-                 "({} offending steps so far)",
-                 step, m_scheme->loadName(), max_load, limit, m_warned_steps);
+    spdlog::warn(
+        "DSMC step {}: {} reached {:.3g} > {:.3g}; reduce particles.time_step or refine sub-cells "
+        "({} offending steps so far)",
+        step, m_scheme->loadName(), max_load, limit, m_warned_steps);
 }
 
 }  // namespace riser::dsmc

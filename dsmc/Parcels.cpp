@@ -18,14 +18,16 @@ void BinLocator::bind(const Binning& binning) {
   m_tx.resize(static_cast<std::size_t>(m_cols));
   m_ty.resize(static_cast<std::size_t>(m_rows));
   for (int gi = 0; gi < m_cols; ++gi)
-    m_tx[static_cast<std::size_t>(gi)] = static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
+    m_tx[static_cast<std::size_t>(gi)] =
+        static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
   for (int gj = 0; gj < m_rows; ++gj)
-    m_ty[static_cast<std::size_t>(gj)] = static_cast<std::uint32_t>(grid.nx) * static_cast<std::uint32_t>(gj / sy) * per_cell +
-                                        static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
+    m_ty[static_cast<std::size_t>(gj)] =
+        static_cast<std::uint32_t>(grid.nx) * static_cast<std::uint32_t>(gj / sy) * per_cell +
+        static_cast<std::uint32_t>(sx) * static_cast<std::uint32_t>(gj % sy);
 }
 
-RISER_SIMD_CLONES_WIDE void BinLocator::locate(const double* __restrict x, const double* __restrict y, std::size_t n,
-                                           std::uint32_t* __restrict bins) const {
+RISER_SIMD_CLONES_WIDE void BinLocator::locate(const double* __restrict x, const double* __restrict y,
+                                               std::size_t n, std::uint32_t* __restrict bins) const {
   const double per_x = m_per_x, per_y = m_per_y;
   const int last_col = m_cols - 1, last_row = m_rows - 1;
   const std::uint32_t* __restrict tx = m_tx.data();
@@ -43,6 +45,16 @@ void Parcels::reserve(std::size_t n) {
   m_scratch.reserve(n);
   m_scratch_y.reserve(n);
   m_id_scratch.reserve(n);
+  if (m_tagged) {
+    m_tag.reserve(n);
+    m_tag_scratch.reserve(n);
+  }
+}
+
+void Parcels::keepTags() {
+  if (m_tagged) return;
+  m_tagged = true;
+  m_tag.assign(size(), NO_TAG);
 }
 
 std::size_t Parcels::add(const ParcelState& p) {
@@ -58,6 +70,7 @@ std::size_t Parcels::add(const ParcelState& p) {
   m_weight.push_back(p.weight);
   m_id.push_back(m_next_id++);
   m_bin.push_back(0);
+  if (m_tagged) m_tag.push_back(NO_TAG);
   m_sorted = false;
   return m_x.size() - 1;
 }
@@ -86,6 +99,7 @@ std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags) {
       m_weight[out] = m_weight[k];
       m_id[out] = m_id[k];
       m_bin[out] = m_bin[k];
+      if (m_tagged) m_tag[out] = m_tag[k];
     }
     ++out;
   }
@@ -93,6 +107,7 @@ std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags) {
   for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->resize(out);
   m_id.resize(out);
   m_bin.resize(out);
+  if (m_tagged) m_tag.resize(out);
   if (out == 0) m_uniform = true;
   if (removed > 0) m_sorted = false;
   return removed;
@@ -102,8 +117,24 @@ void Parcels::clear() {
   for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->clear();
   m_id.clear();
   m_bin.clear();
+  m_tag.clear();
   m_sorted = false;
   m_uniform = true;
+}
+
+std::size_t Parcels::firstCellOf(int part, int parts) const {
+  const std::size_t n_cells = (m_bin_start.size() - 1) / m_subcells;
+  if (part >= parts) return n_cells;
+  const std::size_t target = size() * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+  std::size_t lo = 0, hi = n_cells;  // first c with cellStart(c) >= target (cellStart is non-decreasing)
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (cellStart(mid) < target)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
 }
 
 template <class T>
@@ -173,7 +204,8 @@ void Parcels::sortByBin(const Binning& binning) {
   m_sorted = true;
   // Already in bin order (every chunk, and across chunk joins): the stable sort is the
   // identity, so nothing moves. Common when parcels cross sub-cells rarely within a step.
-  bool identity = std::all_of(m_chunk_sorted.begin(), m_chunk_sorted.end(), [](std::uint8_t f) { return f != 0; });
+  bool identity =
+      std::all_of(m_chunk_sorted.begin(), m_chunk_sorted.end(), [](std::uint8_t f) { return f != 0; });
   for (int t = 1; t < n_threads && identity; ++t) {
     const std::size_t lo = n * t / n_threads;
     if (lo > 0 && lo < n && m_bin[lo - 1] > m_bin[lo]) identity = false;
@@ -183,9 +215,10 @@ void Parcels::sortByBin(const Binning& binning) {
   m_scratch_y.resize(n);
   m_id_scratch.resize(n);
   m_bin_scratch.resize(n);
-  // Pass 2: scatter indices (reads bin; writes perm), then every field gathered in the same
-  // parallel region (one fork instead of eleven), two double buffers so that two fields
-  // are in flight between barriers.
+  if (m_tagged) m_tag_scratch.resize(n);
+    // Pass 2: scatter indices (reads bin; writes perm), then every field gathered in the same
+    // parallel region (one fork instead of eleven), two double buffers so that two fields
+    // are in flight between barriers.
 #pragma omp parallel num_threads(n_threads)
   {
     const int t = omp_get_thread_num();
@@ -195,6 +228,7 @@ void Parcels::sortByBin(const Binning& binning) {
 #pragma omp barrier
     gather(m_id, m_id_scratch);
     gather(m_bin, m_bin_scratch);
+    if (m_tagged) gather(m_tag, m_tag_scratch);
     // A monodisperse phase's diameter, density and weight are the same in every slot.
     std::vector<double>* fields[] = {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight};
     const std::size_t n_fields = m_uniform ? 5 : 8;
@@ -212,6 +246,7 @@ void Parcels::sortByBin(const Binning& binning) {
   }
   m_id.swap(m_id_scratch);
   m_bin.swap(m_bin_scratch);
+  if (m_tagged) m_tag.swap(m_tag_scratch);
 }
 
 }  // namespace riser::dsmc

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/Grid.hpp"
@@ -69,7 +70,7 @@ class BinLocator {
   }
 
   std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
-  double m_per_x = 1.0, m_per_y = 1.0;  ///< sx / dx and sy / dy, as Binning::binOf forms them
+  double m_per_x = 1.0, m_per_y = 1.0;    ///< sx / dx and sy / dy, as Binning::binOf forms them
   int m_cols = 1, m_rows = 1;
 };
 
@@ -118,6 +119,12 @@ class Parcels {
   std::span<const double> density() const { return m_density; }
   std::span<const double> weight() const { return m_weight; }
   std::span<const std::uint64_t> id() const { return m_id; }
+  /// Per-parcel tags: a 32-bit value that moves with its parcel through sorts and removals,
+  /// for a client's cache (the bond tracker's slot of the parcel). Off (empty) until
+  /// keepTags(); a parcel added after that starts with NO_TAG.
+  static constexpr std::uint32_t NO_TAG = ~std::uint32_t{0};
+  void keepTags();
+  std::span<std::uint32_t> tags() { return m_tag; }
   /// True only if every parcel has the same diameter, density and weight (a monodisperse
   /// phase; removing the odd parcels out does not set it again until the phase is empty).
   /// These three fields are set only by add(), so the flag cannot go stale; the sort does
@@ -136,12 +143,22 @@ class Parcels {
   std::size_t cellCount(std::size_t c) const { return m_bin_start[(c + 1) * m_subcells] - cellStart(c); }
   /// Gas cell of parcel k (valid while sorted).
   std::size_t cellOf(std::size_t k) const { return m_bin[k] / m_subcells; }
+  /// Cells [first, last) of part `part` of `parts` contiguous ranges holding nearly equal
+  /// numbers of parcels (sorted parcels; part = thread). Per-cell loops use this split
+  /// rather than a dynamic schedule, so that a thread works on the same parcels in every
+  /// stage, and on those the per-parcel static loops give it: the two cores here have
+  /// separate caches, and a cache line written by one and read by the other costs a transfer.
+  std::pair<std::size_t, std::size_t> cellRange(int part, int parts) const {
+    return {firstCellOf(part, parts), firstCellOf(part + 1, parts)};
+  }
   /// The next id add() will give (ids are never reused).
   std::uint64_t nextId() const { return m_next_id; }
 
  private:
   template <class T>
   void gather(std::vector<T>& field, std::vector<T>& scratch);
+  /// First cell whose parcels start at or after parcel size() * part / parts.
+  std::size_t firstCellOf(int part, int parts) const;
 
   std::vector<double> m_x, m_y, m_u, m_v, m_w, m_diameter, m_density, m_weight;
   std::vector<std::uint64_t> m_id;
@@ -153,6 +170,8 @@ class Parcels {
   BinLocator m_locate;
   std::vector<std::uint8_t> m_chunk_sorted;  ///< per thread: its chunk was already in bin order
   std::vector<std::uint64_t> m_id_scratch;
+  std::vector<std::uint32_t> m_tag, m_tag_scratch;
+  bool m_tagged = false;
   std::size_t m_subcells = 1;
   std::uint64_t m_next_id = 0;
   bool m_sorted = false;

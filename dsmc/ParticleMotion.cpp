@@ -13,13 +13,15 @@
 namespace riser::dsmc {
 
 void DragExchange::resize(std::size_t cells) {
-  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
+  for (auto* f :
+       {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
     f->assign(cells, 0.0);
   time = 0.0;
 }
 
 void DragExchange::reset() {
-  for (auto* f : {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
+  for (auto* f :
+       {&impulse_x, &impulse_y, &coefficient, &coefficient_u, &coefficient_v, &pressure_x, &pressure_y})
     std::fill(f->begin(), f->end(), 0.0);
   time = 0.0;
 }
@@ -139,8 +141,8 @@ void ParticleMotion::CellScratch::fit(std::size_t n) {
 ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
     : m_drag(std::move(drag)), m_no_drag(m_drag->name() == "none"), m_gravity(gravity) {}
 
-void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, double dt, DragExchange& exchange,
-                             std::span<const double> extra_force) {
+void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, double dt,
+                             DragExchange& exchange, std::span<const double> extra_force) {
   if (!parcels.sorted()) throw std::logic_error("ParticleMotion::advance: parcels must be sorted by cell");
   m_sampler.bind(gas);
   if (m_no_drag && extra_force.empty() && m_sampler.uniformPressure()) {
@@ -150,25 +152,29 @@ void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, dou
   }
   if (m_scratch.size() < static_cast<std::size_t>(omp_get_max_threads()))
     m_scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  const std::size_t n_cells = gas.grid->cells();
   const int nx = gas.grid->nx;
   // Reads gas (frozen) and each cell's parcels; writes those parcels and the cell's exchange.
-#pragma omp parallel for schedule(dynamic, 16)
-  for (std::size_t c = 0; c < n_cells; ++c) {
-    const std::size_t begin = parcels.cellStart(c), n = parcels.cellCount(c);
-    if (n == 0) continue;
+  // Each thread takes its own cells (Parcels::cellRange), the same every stage.
+#pragma omp parallel
+  {
+    const auto [first, last] = parcels.cellRange(omp_get_thread_num(), omp_get_num_threads());
     CellScratch& scratch = m_scratch[static_cast<std::size_t>(omp_get_thread_num())];
-    scratch.fit(n);
-    const int i = static_cast<int>(c % static_cast<std::size_t>(nx)), j = static_cast<int>(c / static_cast<std::size_t>(nx));
-    const CellTotals t = advanceCell(parcels, begin, n, m_sampler.stencil(i, j), m_sampler.porosity(c), dt,
-                                     extra_force, scratch);
-    exchange.impulse_x[c] += t.jx;
-    exchange.impulse_y[c] += t.jy;
-    exchange.coefficient[c] += t.dsum;
-    exchange.coefficient_u[c] += t.du;
-    exchange.coefficient_v[c] += t.dv;
-    exchange.pressure_x[c] += t.px;
-    exchange.pressure_y[c] += t.py;
+    for (std::size_t c = first; c < last; ++c) {
+      const std::size_t begin = parcels.cellStart(c), n = parcels.cellCount(c);
+      if (n == 0) continue;
+      scratch.fit(n);
+      const int i = static_cast<int>(c % static_cast<std::size_t>(nx)),
+                j = static_cast<int>(c / static_cast<std::size_t>(nx));
+      const CellTotals t = advanceCell(parcels, begin, n, m_sampler.stencil(i, j), m_sampler.porosity(c), dt,
+                                       extra_force, scratch);
+      exchange.impulse_x[c] += t.jx;
+      exchange.impulse_y[c] += t.jy;
+      exchange.coefficient[c] += t.dsum;
+      exchange.coefficient_u[c] += t.du;
+      exchange.coefficient_v[c] += t.dv;
+      exchange.pressure_x[c] += t.px;
+      exchange.pressure_y[c] += t.py;
+    }
   }
   exchange.time += dt;
 }
@@ -190,10 +196,9 @@ RISER_SIMD_CLONES_WIDE void ParticleMotion::advanceBallistic(Parcels& parcels, d
   }
 }
 
-RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Parcels& parcels, std::size_t begin, std::size_t n,
-                                                       const GasCellStencil& gas, double porosity, double dt,
-                                                       std::span<const double> extra_force,
-                                                       CellScratch& scratch) const {
+RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
+    Parcels& parcels, std::size_t begin, std::size_t n, const GasCellStencil& gas, double porosity, double dt,
+    std::span<const double> extra_force, CellScratch& scratch) const {
   double* x = parcels.x().data() + begin;
   double* y = parcels.y().data() + begin;
   double* u = parcels.u().data() + begin;
@@ -301,12 +306,17 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(Pa
   using Closed = std::integral_constant<PhiForm, PhiForm::Closed>;
   using Either = std::integral_constant<PhiForm, PhiForm::Either>;
   const auto run = [&](auto has_extra) __attribute__((always_inline)) {
-    if (z_max < PHI_SERIES_BELOW) update(has_extra, Series{});
-    else if (z_min >= PHI_SERIES_BELOW) update(has_extra, Closed{});
-    else update(has_extra, Either{});
+    if (z_max < PHI_SERIES_BELOW)
+      update(has_extra, Series{});
+    else if (z_min >= PHI_SERIES_BELOW)
+      update(has_extra, Closed{});
+    else
+      update(has_extra, Either{});
   };
-  if (extra != nullptr) run(std::true_type{});
-  else run(std::false_type{});
+  if (extra != nullptr)
+    run(std::true_type{});
+  else
+    run(std::false_type{});
   // 4. The cell's sums in parcel order (serial: a vectorised reduction would sum in an
   // order that depends on alignment, and so possibly on which thread ran the cell).
   double jx = 0.0, jy = 0.0, dsum = 0.0, du = 0.0, dv = 0.0, px = 0.0, py = 0.0;

@@ -1,5 +1,7 @@
 #include "dsmc/ParticlePhase.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,7 +15,8 @@ namespace riser::dsmc {
 
 ParticlePhaseSetup ParticlePhaseSetup::fromYaml(const core::Node& root, const core::Grid& grid,
                                                 const core::Boundaries& sides,
-                                                const agglomeration::CollisionRule& rule, std::uint64_t seed) {
+                                                const agglomeration::CollisionRule& rule,
+                                                std::uint64_t seed) {
   ParticlePhaseSetup s;
   s.grid = grid;
   s.sides = sides;
@@ -41,15 +44,18 @@ ParticlePhase::ParticlePhase(ParticlePhaseSetup setup)
   m_exchange.resize(m_setup.grid.cells());
 }
 
-void ParticlePhase::track(agglomeration::AgglomerateTracker* tracker, const agglomeration::TrackingParams& params) {
+void ParticlePhase::track(agglomeration::AgglomerateTracker* tracker,
+                          const agglomeration::TrackingParams& params) {
   m_tracker = tracker;
+  if (tracker) m_parcels.keepTags();  // each parcel's tracker slot (breakStretchedBonds)
   m_collisions.logEvents(tracker != nullptr);
   const core::Grid& g = m_setup.grid;
   const double sub_dx = g.dx / m_setup.collision.subcells_x, sub_dy = g.dy / m_setup.collision.subcells_y;
   m_break_distance = tracker ? params.break_separation * std::hypot(sub_dx, sub_dy) : 0.0;
   m_bodies.reset();
   if (tracker && params.move_as_one_body) {
-    const Eigen::Vector2d period{m_setup.sides.periodicX() ? g.width : 0.0, m_setup.sides.periodicY() ? g.height : 0.0};
+    const Eigen::Vector2d period{m_setup.sides.periodicX() ? g.width : 0.0,
+                                 m_setup.sides.periodicY() ? g.height : 0.0};
     m_bodies = std::make_unique<AgglomerateMotion>(params, m_setup.gravity, period);
   }
 }
@@ -70,43 +76,59 @@ void ParticlePhase::breakStretchedBonds() {
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
   const double limit2 = m_break_distance * m_break_distance;
   using Point = agglomeration::AgglomerateTracker::Point;
-  m_tracker->breakBondsIf(
-      id, [&](std::size_t k) { return Point{x[k], y[k]}; },
-      [&](const Point& p, const Point& q) {
-        double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
-        if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
-        if (py) dy = std::min(dy, g.height - dy);
-        return dx * dx + dy * dy > limit2;
-      });
+  const auto position = [&](std::size_t k) { return Point{x[k], y[k]}; };
+  const auto stretched = [&](const Point& p, const Point& q) {
+    double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
+    if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
+    if (py) dy = std::min(dy, g.height - dy);
+    return dx * dx + dy * dy > limit2;
+  };
+  m_tracker->breakBondsIf(id, position, stretched, m_parcels.tags());
 }
 
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
 
 void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
+  double clock = omp_get_wtime();
+  const auto lap = [&clock](double& stage) {  // ~20 ns a call, 8 calls a step
+    const double now = omp_get_wtime();
+    stage += now - clock;
+    clock = now;
+  };
   const Binning binning = m_collisions.binning();
   m_parcels.sortByBin(binning);
+  lap(m_times.sort);
   m_collisions.collide(m_parcels, dt, m_setup.seed, m_step);
+  lap(m_times.collide);
   if (m_tracker) {
     for (const auto& cell : m_collisions.events()) {
       for (const auto& e : cell) {
-        m_tracker->recordCollision(static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
-                                   e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
+        m_tracker->recordCollision(
+            static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
+            e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
       }
     }
   }
+  lap(m_times.bonds);
   std::span<const double> extra;
   if (m_cohesive) {
     m_cohesive->compute(m_parcels, binning, m_extra_force);
     extra = m_extra_force;
   }
+  lap(m_times.cohesion);
   if (m_bodies) m_bodies->begin(m_parcels, *m_tracker);
   m_motion.advance(m_parcels, gas, dt, m_exchange, extra);
   if (m_bodies) m_bodies->finish(m_parcels, gas, m_motion.drag(), dt, m_exchange, extra);
+  lap(m_times.push);
   m_boundaries.apply(m_parcels);
+  lap(m_times.walls);
   if (m_tracker) {
-    for (std::uint64_t id : m_boundaries.removedIds()) m_tracker->removeParcel(static_cast<agglomeration::ParcelId>(id));
+    for (std::uint64_t id : m_boundaries.removedIds())
+      m_tracker->removeParcel(static_cast<agglomeration::ParcelId>(id));
   }
+  lap(m_times.bonds);
   m_boundaries.inject(m_parcels, dt, m_setup.seed, m_step);
+  lap(m_times.inject);
   ++m_step;
 }
 
@@ -115,10 +137,14 @@ void ParticlePhase::advance(const gas::GasFieldView& gas, double dt_gas) {
   const auto n = static_cast<long>(std::ceil(dt_gas / m_setup.particles.time_step * (1.0 - 1e-12)));
   const double dt = dt_gas / static_cast<double>(std::max(1L, n));
   for (long k = 0; k < std::max(1L, n); ++k) step(gas, dt);
+  const double start = omp_get_wtime();
   breakStretchedBonds();
+  m_times.bonds += omp_get_wtime() - start;
 }
 
-void ParticlePhase::porosity(std::span<double> eps_g) const { computePorosity(m_parcels, m_setup.grid, eps_g); }
+void ParticlePhase::porosity(std::span<double> eps_g) const {
+  computePorosity(m_parcels, m_setup.grid, eps_g);
+}
 
 void ParticlePhase::interphaseCoupling(std::span<double> beta, std::span<double> s_x, std::span<double> s_y,
                                        bool implicit) const {

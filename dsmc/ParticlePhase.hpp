@@ -14,17 +14,17 @@
 #include <vector>
 
 #include "agglomeration/AgglomerateTracker.hpp"
-#include "dsmc/AgglomerateMotion.hpp"
 #include "agglomeration/CohesionForceLaw.hpp"
 #include "agglomeration/CollisionRule.hpp"
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
+#include "dsmc/AgglomerateMotion.hpp"
 #include "dsmc/CohesiveForce.hpp"
 #include "dsmc/CollisionOperator.hpp"
+#include "dsmc/Parcels.hpp"
 #include "dsmc/ParticleBoundaries.hpp"
 #include "dsmc/ParticleMotion.hpp"
 #include "dsmc/ParticleParams.hpp"
-#include "dsmc/Parcels.hpp"
 #include "gas/GasField.hpp"
 
 namespace riser::core {
@@ -41,14 +41,15 @@ struct ParticlePhaseSetup {
   CollisionParams collision;
   std::unique_ptr<DragLaw> drag;
   std::unique_ptr<CollisionScheme> scheme;
-  const agglomeration::CollisionRule* rule = nullptr;          ///< must outlive the phase
-  const agglomeration::CohesionForceLaw* cohesion = nullptr;   ///< required if particles.cohesive_force
+  const agglomeration::CollisionRule* rule = nullptr;         ///< must outlive the phase
+  const agglomeration::CohesionForceLaw* cohesion = nullptr;  ///< required if particles.cohesive_force
   Eigen::Vector2d gravity{0.0, -9.80665};
   std::uint64_t seed = 1;
 
   /// Reads `particles:` (with `drag:`) and `collision:` from the root of the configuration.
-  static ParticlePhaseSetup fromYaml(const core::Node& root, const core::Grid& grid, const core::Boundaries& sides,
-                                     const agglomeration::CollisionRule& rule, std::uint64_t seed);
+  static ParticlePhaseSetup fromYaml(const core::Node& root, const core::Grid& grid,
+                                     const core::Boundaries& sides, const agglomeration::CollisionRule& rule,
+                                     std::uint64_t seed);
 };
 
 class ParticlePhase {
@@ -99,6 +100,15 @@ class ParticlePhase {
     m_boundaries.restoreBalance(balance);
     m_collisions.restoreCounters(counters);
   }
+  /// Wall time of each stage of step(), s, summed over the steps since construction or the
+  /// last resetStageTimes(): where a run's particle time goes, and what bench/ measures.
+  /// bonds: the tracker's share (collision events, parcels leaving, rule 4).
+  struct StageTimes {
+    double sort = 0.0, collide = 0.0, bonds = 0.0, cohesion = 0.0, push = 0.0, walls = 0.0, inject = 0.0;
+    double total() const { return sort + collide + bonds + cohesion + push + walls + inject; }
+  };
+  const StageTimes& stageTimes() const { return m_times; }
+  void resetStageTimes() { m_times = {}; }
   /// Sum over real particles of m v (x, y, z), kg m/s.
   Eigen::Vector3d momentum() const;
   /// Sum over real particles of m |v|^2 / 2, J.
@@ -115,9 +125,10 @@ class ParticlePhase {
   std::vector<double> m_extra_force;
   std::uint64_t m_step = 0;
   agglomeration::AgglomerateTracker* m_tracker = nullptr;
-  double m_break_distance = 0.0;               ///< rule 4 separation, m (0: never)
-  std::unique_ptr<AgglomerateMotion> m_bodies; ///< move_as_one_body
-  std::uint64_t m_break_checks = 0;            ///< rule-4 passes so far (paces the tracker's reorder)
+  double m_break_distance = 0.0;                ///< rule 4 separation, m (0: never)
+  std::unique_ptr<AgglomerateMotion> m_bodies;  ///< move_as_one_body
+  std::uint64_t m_break_checks = 0;             ///< rule-4 passes so far (paces the tracker's reorder)
+  StageTimes m_times;
 
   /// Rule 4 of the tracker: breaks bonds longer than m_break_distance.
   void breakStretchedBonds();

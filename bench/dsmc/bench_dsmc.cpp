@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -23,7 +24,7 @@ namespace {
 using namespace riser;
 
 struct BaseCase {
-  core::Grid grid = core::Grid::uniform(40, 150, 0.05, 1.0, 1e-6);
+  core::Grid grid;
   agglomeration::InelasticRebound rule{0.6};
   std::unique_ptr<gas::QuiescentGas> gas;
   std::unique_ptr<dsmc::ParticlePhase> phase;
@@ -31,9 +32,12 @@ struct BaseCase {
   std::vector<double> gas_v;  ///< uniform upward gas velocity on the y-faces (riser-like)
   gas::GasFieldView view;
 
-  /// gas_speed: uniform upward gas velocity, m/s; the parcels start at it.
-  explicit BaseCase(const std::string& scheme, double gas_speed = 0.0) {
-    auto cfg = core::Config::fromString("particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme + "}\n");
+  /// gas_speed: uniform upward gas velocity, m/s; the parcels start at it. rows: cell rows
+  /// of the 40-cell-wide, 5 cm x (rows / 150) m riser (150: the base case).
+  explicit BaseCase(const std::string& scheme, double gas_speed = 0.0, int rows = 150)
+      : grid(core::Grid::uniform(40, rows, 0.05, rows / 150.0, 1e-6)) {
+    auto cfg = core::Config::fromString(
+        "particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme + "}\n");
     core::Boundaries sides = core::Boundaries::periodicBox();
     sides.left.kind = sides.right.kind = core::BoundaryKind::Wall;
     auto setup = dsmc::ParticlePhaseSetup::fromYaml(cfg.root(), grid, sides, rule, 1);
@@ -62,9 +66,8 @@ void particleStep(benchmark::State& state, const std::string& scheme, double gas
   const auto& view = base.view;
   for (int k = 0; k < 5; ++k) base.phase->step(view, 1e-7);  // warm-up: buffers reach size
   for (auto _ : state) base.phase->step(view, 1e-7);
-  state.counters["parcel_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(base.phase->parcels().size()) * state.iterations(),
-                         benchmark::Counter::kIsRate);
+  state.counters["parcel_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(base.phase->parcels().size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["threads"] = omp_get_max_threads();
 }
 BENCHMARK_CAPTURE(particleStep, ntc, std::string("ntc"), 0.0)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -73,7 +76,62 @@ BENCHMARK_CAPTURE(particleStep, probability, std::string("probability"), 0.0)
     ->UseRealTime();
 // Gas rising at 1 m/s carrying the parcels (riser-like): ~0.1 um per step, so some parcels
 // change sub-cell every step and the sort must permute (no identity shortcut).
-BENCHMARK_CAPTURE(particleStep, ntc_flowing, std::string("ntc"), 1.0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, ntc_flowing, std::string("ntc"), 1.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// 2-thread speed-up measured in one run: each iteration times a block of steps on 1 thread
+// and the same number on 2, so that both see the same host load (this machine's neighbours
+// come and go within seconds). Reported: the median over iterations of the ratio, for the
+// whole step and for each stage (ParticlePhase::StageTimes).
+void threadScaling(benchmark::State& state) {
+  BaseCase base("ntc", static_cast<double>(state.range(1)), static_cast<int>(state.range(0)));
+  const auto& view = base.view;
+  const int max_threads = omp_get_max_threads();
+  // Steps per block: ~0.1 s of work on 1 thread, so that waking the idle thread is amortised.
+  const int BLOCK = state.range(0) >= 100 ? 20 : 200;
+  using Times = dsmc::ParticlePhase::StageTimes;
+  const auto block = [&](int threads) {
+    omp_set_num_threads(threads);
+    base.phase->resetStageTimes();
+    for (int k = 0; k < BLOCK; ++k) base.phase->step(view, 1e-7);
+    return base.phase->stageTimes();
+  };
+  block(1), block(2);  // warm-up: buffers reach size for both thread counts
+  std::vector<Times> one, two;
+  for (auto _ : state) {
+    one.push_back(block(1));
+    two.push_back(block(2));
+  }
+  omp_set_num_threads(max_threads);
+  const auto median_ratio = [&](double Times::*stage) {
+    std::vector<double> r;
+    for (std::size_t i = 0; i < one.size(); ++i) r.push_back(one[i].*stage / two[i].*stage);
+    std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+    return r[r.size() / 2];
+  };
+  std::vector<double> total;
+  for (std::size_t i = 0; i < one.size(); ++i) total.push_back(one[i].total() / two[i].total());
+  std::nth_element(total.begin(), total.begin() + static_cast<long>(total.size() / 2), total.end());
+  state.counters["speedup"] = total[total.size() / 2];
+  state.counters["sort"] = median_ratio(&Times::sort);
+  state.counters["collide"] = median_ratio(&Times::collide);
+  state.counters["push"] = median_ratio(&Times::push);
+  state.counters["walls"] = median_ratio(&Times::walls);
+  double t1 = 0.0;
+  for (const auto& t : one) t1 += t.total();
+  state.counters["ms_1thread"] = 1e3 * t1 / static_cast<double>(one.size() * BLOCK);
+}
+// Args: cell rows, gas speed in m/s. 150 rows is the base case (36 MB of parcel arrays,
+// streamed from memory in each stage); 15 fits in cache and shows the scaling without the
+// memory system's share; 1 m/s makes the sort move parcels every step.
+BENCHMARK(threadScaling)
+    ->Args({150, 0})
+    ->Args({150, 1})
+    ->Args({15, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 void sortOnly(benchmark::State& state) {
   BaseCase base("ntc");

@@ -274,3 +274,36 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
   EXPECT_EQ(a.largestAgglomerate(), b.largestAgglomerate());
   EXPECT_EQ(a.bondCount(), b.bondCount());
 }
+
+// Slot hints only change speed: garbage hints, hints corrected by an earlier call and hints
+// gone stale after a reorder all give what no hints give.
+TEST(AgglomerateTracker, SlotHintsChangeNothingObservable) {
+  constexpr int N = 300;
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> pick(0, N - 1);
+  AgglomerateTracker a, b;
+  for (int k = 0; k < 900; ++k) {
+    const ParcelId i = pick(rng), j = pick(rng);
+    a.bond(i, j);
+    b.bond(i, j);
+  }
+  std::vector<ParcelId> tracked;
+  for (int id = 0; id < N; ++id)
+    if (b.agglomerateSize(id) > 0) tracked.push_back(id);
+  std::vector<std::uint32_t> hints(tracked.size());
+  for (auto& h : hints) h = static_cast<std::uint32_t>(rng());  // garbage, and some in range
+  for (std::size_t k = 0; k < hints.size(); k += 2) hints[k] = static_cast<std::uint32_t>(k);
+  double cut = 30.0;
+  const auto x = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 53), 0.0}; };
+  const auto far = [&](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
+    return std::abs(p[0] - q[0]) > cut;
+  };
+  for (int round = 0; round < 3; ++round) {
+    EXPECT_EQ(a.breakBondsIf(tracked, x, far, hints), b.breakBondsIf(tracked, x, far)) << "round " << round;
+    EXPECT_EQ(observe(a, N), observe(b, N));
+    cut -= 10.0;
+    if (round == 1) a.reorder(std::vector<ParcelId>(tracked.rbegin(), tracked.rend()));  // hints go stale
+  }
+  std::vector<std::uint32_t> wrong_size(tracked.size() + 1);
+  EXPECT_THROW(a.breakBondsIf(tracked, x, far, wrong_size), std::invalid_argument);
+}

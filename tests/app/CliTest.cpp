@@ -85,6 +85,18 @@ TEST(Cli, RunThenPostProducesResults) {
   EXPECT_TRUE(fs::exists(dir / "run.log"));
   EXPECT_TRUE(fs::exists(dir / "config.yaml"));
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  // Where the wall time went: the parts of the gas step fit inside the run's wall time, and
+  // the DSMC stages inside the particles' part (both measured by the same clock, in order).
+  const auto run_summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  const auto& by_part = run_summary["wall_time_by_part_s"];
+  double parts = 0.0, stages = 0.0;
+  for (const char* key : {"particles", "coupling", "gas", "output"}) parts += by_part[key].get<double>();
+  for (const auto& [name, seconds] : by_part["particle_stages"].items()) stages += seconds.get<double>();
+  EXPECT_GT(by_part["gas"].get<double>(), 0.0);
+  EXPECT_GT(by_part["particle_stages"]["push"].get<double>(), 0.0);
+  EXPECT_LE(parts, run_summary["wall_time_s"].get<double>());
+  EXPECT_LE(stages, by_part["particles"].get<double>());
+  EXPECT_NE(r.output.find("wall time by part: particles"), std::string::npos) << r.output;
   const auto again = runRiser("run " + TINY + " --out " + dir.string());
   EXPECT_EQ(again.status, 1);  // refuses to overwrite a run
   EXPECT_NE(again.output.find("already holds a run"), std::string::npos);

@@ -139,4 +139,59 @@ TEST(Parcels, RemoveFlaggedKeepsOrderAndIds) {
   EXPECT_EQ(p.nextId(), 10u);  // ids are never reused
 }
 
+// Tags are a client's per-parcel cache: each must stay with its parcel through sorts (one
+// and two threads) and removals; parcels added later start untagged.
+TEST(Parcels, TagsMoveWithTheirParcels) {
+  const auto grid = core::Grid::uniform(6, 5, 0.6, 0.5, 1e-6);
+  Parcels p = randomParcels(grid, 3000, 4);
+  EXPECT_TRUE(p.tags().empty()) << "off until asked for";
+  p.keepTags();
+  ASSERT_EQ(p.tags().size(), p.size());
+  const auto tag_of = [](std::uint64_t id) { return static_cast<std::uint32_t>(7 * id + 1); };
+  for (std::size_t k = 0; k < p.size(); ++k) p.tags()[k] = tag_of(p.id()[k]);
+  const Binning bins{&grid, 2, 2};
+  omp_set_num_threads(2);
+  p.sortByBin(bins);
+  omp_set_num_threads(1);
+  std::vector<std::uint8_t> flags(p.size(), 0);
+  for (std::size_t k = 0; k < p.size(); k += 3) flags[k] = 1;
+  p.removeFlagged(flags);
+  const std::uint64_t added = p.id()[p.add({0.1, 0.1, 0.0, 0.0, 0.0, 1e-6, 1600.0, 100.0})];
+  p.sortByBin(bins);
+  ASSERT_EQ(p.tags().size(), p.size());
+  std::size_t untagged = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.id()[k] == added) {
+      EXPECT_EQ(p.tags()[k], Parcels::NO_TAG);
+      ++untagged;
+    } else {
+      EXPECT_EQ(p.tags()[k], tag_of(p.id()[k])) << "parcel " << p.id()[k];
+    }
+  }
+  EXPECT_EQ(untagged, 1u);
+}
+
+// The per-thread cell ranges cover every cell once, in order, and split the parcels evenly
+// (to within one cell's parcels).
+TEST(Parcels, CellRangesCoverTheCellsAndSplitTheParcels) {
+  const auto grid = core::Grid::uniform(8, 12, 0.8, 1.2, 1e-6);
+  Parcels p = randomParcels(grid, 9600, 5);
+  p.sortByBin({&grid, 2, 2});
+  for (int parts : {1, 2, 3, 7}) {
+    std::size_t next = 0, largest_cell = 0;
+    for (std::size_t c = 0; c < grid.cells(); ++c) largest_cell = std::max(largest_cell, p.cellCount(c));
+    for (int t = 0; t < parts; ++t) {
+      const auto [first, last] = p.cellRange(t, parts);
+      EXPECT_EQ(first, next) << parts << " parts, part " << t;
+      EXPECT_LE(first, last);
+      next = last;
+      const std::size_t begin = first < grid.cells() ? p.cellStart(first) : p.size();
+      const std::size_t end = last < grid.cells() ? p.cellStart(last) : p.size();
+      const double even = static_cast<double>(p.size()) / parts;
+      EXPECT_NEAR(static_cast<double>(end - begin), even, static_cast<double>(largest_cell));
+    }
+    EXPECT_EQ(next, grid.cells());
+  }
+}
+
 }  // namespace
