@@ -14,8 +14,9 @@ TrackingParams TrackingParams::fromYaml(const core::Node& agglomeration_section)
   p.enabled = s.flag("enabled", p.enabled, "record agglomerate bonds (parcel ids)");
   p.move_as_one_body = s.flag("move_as_one_body", p.move_as_one_body,
                               "bonded parcels move as one body with combined mass and fractal diameter");
-  p.fractal_dimension = s.number("fractal_dimension", p.fractal_dimension, core::Range{1.0, 3.0, false, false},
-                                 "D_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.8)");
+  p.fractal_dimension =
+      s.number("fractal_dimension", p.fractal_dimension, core::Range{1.0, 3.0, false, false},
+               "D_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.8)");
   p.fractal_prefactor = s.number("fractal_prefactor", p.fractal_prefactor, core::Range::positive(),
                                  "k_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.3)");
   p.break_separation = s.number("break_separation", p.break_separation, core::Range::nonNegative(),
@@ -49,10 +50,12 @@ AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
   }
   m_id[s] = id;
   m_live[s] = true;
+  if (s < m_anchored.size()) m_anchored[s] = 0;  // a new parcel: not at the last full check
   m_parent[s] = s;
   m_size[s] = 1;
   m_min_id[s] = id;
-  if (m_slot_of_id.size() <= static_cast<std::size_t>(id)) m_slot_of_id.resize(static_cast<std::size_t>(id) + 1, NO_SLOT);
+  if (m_slot_of_id.size() <= static_cast<std::size_t>(id))
+    m_slot_of_id.resize(static_cast<std::size_t>(id) + 1, NO_SLOT);
   m_slot_of_id[static_cast<std::size_t>(id)] = s;
   ++m_parcels;
   return s;
@@ -95,6 +98,7 @@ void AgglomerateTracker::bond(ParcelId a, ParcelId b) {
   la.push_back(sb);
   m_bonds[sb].push_back(sa);
   ++m_bond_count;
+  if (m_skin_ready) m_watch.emplace_back(std::min(sa, sb), std::max(sa, sb));  // made since the full check
   if (!m_stale) unite(sa, sb);  // a stale structure is rebuilt from the lists anyway
 }
 
@@ -174,7 +178,8 @@ std::vector<double> AgglomerateTracker::sizeDistribution() const {
   const std::vector<std::size_t> hist = sizeHistogram();
   std::vector<double> p(hist.size(), 0.0);
   const double n_p = static_cast<double>(parcelCount());
-  for (std::size_t a = 1; a < hist.size(); ++a) p[a] = static_cast<double>(a * hist[a]) / n_p;  // seed 002 Eq. (22)
+  for (std::size_t a = 1; a < hist.size(); ++a)
+    p[a] = static_cast<double>(a * hist[a]) / n_p;  // seed 002 Eq. (22)
   return p;
 }
 
@@ -272,6 +277,20 @@ void AgglomerateTracker::reorder(std::span<const ParcelId> ids) {
   m_size.resize(n);
   m_min_id.resize(n);
   m_stale = true;
+  m_skin_ready = false;  // slots renumbered: the next rule-4 call checks every bond
+}
+
+bool AgglomerateTracker::unbond(Slot s, Slot t) {
+  auto& a = m_bonds[s];
+  const auto it = std::find(a.begin(), a.end(), t);
+  if (it == a.end()) return false;
+  *it = a.back();  // order of a bond list does not matter
+  a.pop_back();
+  auto& b = m_bonds[t];
+  b.erase(std::find(b.begin(), b.end(), s));
+  --m_bond_count;
+  m_stale = true;
+  return true;
 }
 
 }  // namespace riser::agglomeration

@@ -24,6 +24,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <omp.h>
+
 #include "agglomeration/CollisionRule.hpp"
 
 namespace riser::core {
@@ -111,6 +113,18 @@ class AgglomerateTracker {
   template <class Ids, class PositionAt, class Stretched>
   std::size_t breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched,
                            std::span<std::uint32_t> slot_hints = {});
+  /// Rule 4 for a distance: breaks exactly the bonds breakBondsIf would with stretched =
+  /// distance2(p, q) > limit^2, where distance2 is the square of a metric (the triangle
+  /// inequality holds; minimum image across periodic sides qualifies). Cheaper when called
+  /// every step: a full check also lists the bonds longer than limit - skin (skin = limit / 4)
+  /// and stores every parcel's position; until some parcel has moved skin / 2 from it, only
+  /// those bonds and the bonds made since can reach the limit (a bond no longer than
+  /// limit - skin grows by at most the two ends' displacements), so only they are checked.
+  template <class Ids, class PositionAt, class Distance2>
+  std::size_t breakBondsLongerThan(const Ids& ids, PositionAt&& position_at, Distance2&& distance2,
+                                   double limit, std::span<std::uint32_t> slot_hints = {});
+  /// Full checks breakBondsLongerThan has made so far (the rest checked the watch list).
+  std::size_t fullBondChecks() const { return m_full_checks; }
   /// Renumbers the internal slots in the order of `ids` (tracked parcels missing from it go
   /// last) and lays the bond lists out afresh in that order. Given the caller's storage order
   /// (sorted by cell), bonded parcels, which are near each other in space, become near each
@@ -152,18 +166,36 @@ class AgglomerateTracker {
   mutable std::vector<std::pair<ParcelId, ParcelId>> m_scratch;  ///< (root min id, id) for agglomerates()
   std::vector<Point> m_point;                                    ///< per slot, scratch of breakBondsIf
   std::vector<std::uint8_t> m_flagged;  ///< per slot: has a stretched bond (breakBondsIf)
+  // breakBondsLongerThan's state since its last full check (m_skin_ready).
+  bool m_skin_ready = false;
+  double m_skin_limit = 0.0;
+  std::vector<Point> m_anchor;                 ///< per slot: position at the full check
+  std::vector<std::uint8_t> m_anchored;        ///< per slot: m_anchor is this parcel's
+  std::vector<std::pair<Slot, Slot>> m_watch;  ///< bonds that may reach the limit
+  /// Per thread, during a full check: one entry per bond end of its slots, the first
+  /// m_watch_listed[t] of them listed.
+  std::vector<std::vector<std::pair<Slot, Slot>>> m_watch_parts;
+  std::vector<std::size_t> m_watch_listed;
+  std::size_t m_full_checks = 0;
+
+  /// Pass 1 of rule 4: m_point[slot] = the position of every tracked parcel.
+  template <class Ids, class PositionAt>
+  void gatherPoints(const Ids& ids, PositionAt&& position_at, std::span<std::uint32_t> slot_hints);
+  /// Removes the bonds of flagged slots that satisfy stretched (serially, in slot order).
+  template <class Stretched>
+  std::size_t removeFlagged(Stretched&& stretched);
+  /// Breaks the bond s-t if there is one; returns whether there was.
+  bool unbond(Slot s, Slot t);
 };
 
-template <class Ids, class PositionAt, class Stretched>
-std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched,
-                                             std::span<std::uint32_t> slot_hints) {
-  const auto slots = static_cast<std::int64_t>(m_bonds.size());
+template <class Ids, class PositionAt>
+void AgglomerateTracker::gatherPoints(const Ids& ids, PositionAt&& position_at,
+                                      std::span<std::uint32_t> slot_hints) {
   const auto n = static_cast<std::int64_t>(std::size(ids));
   const bool hinted = !slot_hints.empty();
   if (hinted && slot_hints.size() != std::size(ids))
-    throw std::invalid_argument("AgglomerateTracker::breakBondsIf: one slot hint per id");
+    throw std::invalid_argument("AgglomerateTracker: one slot hint per id");
   m_point.resize(m_bonds.size());
-  m_flagged.assign(m_bonds.size(), 0);
   std::size_t found = 0;
 #pragma omp parallel for schedule(static) reduction(+ : found)
   for (std::int64_t k = 0; k < n; ++k) {
@@ -180,16 +212,11 @@ std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& positi
     }
   }
   if (found != m_parcels)
-    throw std::logic_error("AgglomerateTracker::breakBondsIf: a tracked parcel is not in ids");
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < slots; ++s) {
-    if (!m_live[s]) continue;
-    // Both ends of a bond flag it, so no s < t test: that branch is a coin toss the CPU
-    // mispredicts, and it cost more than the distance check it saved.
-    bool any = false;
-    for (const Slot t : m_bonds[s]) any |= stretched(m_point[s], m_point[t]);
-    m_flagged[s] = any;
-  }
+    throw std::logic_error("AgglomerateTracker: rule 4 needs the position of every tracked parcel");
+}
+
+template <class Stretched>
+std::size_t AgglomerateTracker::removeFlagged(Stretched&& stretched) {
   std::size_t broken = 0;
   for (Slot s = 0; s < m_bonds.size(); ++s) {
     if (!m_flagged[s]) continue;
@@ -209,6 +236,98 @@ std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& positi
       }
     }
   }
+  return broken;
+}
+
+template <class Ids, class PositionAt, class Stretched>
+std::size_t AgglomerateTracker::breakBondsIf(const Ids& ids, PositionAt&& position_at, Stretched&& stretched,
+                                             std::span<std::uint32_t> slot_hints) {
+  gatherPoints(ids, position_at, slot_hints);
+  const auto slots = static_cast<std::int64_t>(m_bonds.size());
+  m_flagged.assign(m_bonds.size(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < slots; ++s) {
+    if (!m_live[s]) continue;
+    // Both ends of a bond flag it, so no s < t test: that branch is a coin toss the CPU
+    // mispredicts, and it cost more than the distance check it saved.
+    bool any = false;
+    for (const Slot t : m_bonds[s]) any |= stretched(m_point[s], m_point[t]);
+    m_flagged[s] = any;
+  }
+  return removeFlagged(stretched);
+}
+
+template <class Ids, class PositionAt, class Distance2>
+std::size_t AgglomerateTracker::breakBondsLongerThan(const Ids& ids, PositionAt&& position_at,
+                                                     Distance2&& distance2, double limit,
+                                                     std::span<std::uint32_t> slot_hints) {
+  gatherPoints(ids, position_at, slot_hints);
+  const double skin = 0.25 * limit, limit2 = limit * limit;
+  const auto slots = static_cast<std::int64_t>(m_bonds.size());
+  const auto stretched = [&](const Point& p, const Point& q) { return distance2(p, q) > limit2; };
+  bool full = !m_skin_ready || limit != m_skin_limit;
+  if (!full) {
+    // Largest squared displacement since the full check (max: exact in any order). Slots
+    // added since are not anchored; all their bonds are new, so on the watch list.
+    const auto anchored = std::min(slots, static_cast<std::int64_t>(m_anchored.size()));
+    double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+    for (std::int64_t s = 0; s < anchored; ++s)
+      if (m_live[s] && m_anchored[s]) moved2 = std::max(moved2, distance2(m_point[s], m_anchor[s]));
+    full = moved2 > 0.25 * skin * skin;
+  }
+  if (!full) {
+    std::size_t broken = 0;
+    for (const auto& [s, t] : m_watch)
+      if (m_live[s] && m_live[t] && stretched(m_point[s], m_point[t]) && unbond(s, t)) ++broken;
+    return broken;
+  }
+  // Full check: breakBondsIf's passes, listing on the way the bonds longer than limit -
+  // skin (each thread over its own slot range, joined in thread order: slot order). The list
+  // is written without a branch (an entry per bond end, kept when it qualifies): a branch on
+  // a distance test would be mispredicted at every listed bond (measured: 1.5x the pass).
+  const double watch2 = (limit - skin) * (limit - skin);
+  m_flagged.assign(m_bonds.size(), 0);
+#pragma omp parallel
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num()),
+               threads = static_cast<std::size_t>(omp_get_num_threads());
+#pragma omp single
+    {
+      m_watch_parts.resize(threads);
+      m_watch_listed.assign(threads, 0);
+    }
+    const auto lo = static_cast<std::int64_t>(static_cast<std::size_t>(slots) * t / threads);
+    const auto hi = static_cast<std::int64_t>(static_cast<std::size_t>(slots) * (t + 1) / threads);
+    auto& part = m_watch_parts[t];
+    std::size_t ends = 0;
+    for (std::int64_t s = lo; s < hi; ++s) ends += m_bonds[s].size();
+    if (part.size() < ends) part.resize(ends);  // never shrunk: no allocation once grown
+    std::size_t listed = 0;
+    for (std::int64_t s = lo; s < hi; ++s) {
+      if (!m_live[s]) continue;
+      bool any = false;
+      for (const Slot u : m_bonds[s]) {
+        const double d2 = distance2(m_point[s], m_point[u]);
+        any |= d2 > limit2;
+        part[listed] = {static_cast<Slot>(s), u};
+        listed += (d2 > watch2) & (static_cast<Slot>(s) < u);
+      }
+      m_flagged[s] = any;
+    }
+    m_watch_listed[t] = listed;
+  }
+  m_watch.clear();
+  for (std::size_t t = 0; t < m_watch_parts.size(); ++t)
+    m_watch.insert(m_watch.end(), m_watch_parts[t].begin(),
+                   m_watch_parts[t].begin() + static_cast<std::ptrdiff_t>(m_watch_listed[t]));
+  const std::size_t broken = removeFlagged(stretched);
+  m_anchor.swap(m_point);  // gatherPoints rewrites every live slot of m_point next time
+  m_anchored.assign(m_bonds.size(), 0);
+  for (Slot s = 0; s < m_bonds.size(); ++s) m_anchored[s] = m_live[s];
+  m_skin_ready = true;
+  m_skin_limit = limit;
+  ++m_full_checks;
   return broken;
 }
 

@@ -74,16 +74,15 @@ void ParticlePhase::breakStretchedBonds() {
   }
   const core::Grid& g = m_setup.grid;
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
-  const double limit2 = m_break_distance * m_break_distance;
   using Point = agglomeration::AgglomerateTracker::Point;
   const auto position = [&](std::size_t k) { return Point{x[k], y[k]}; };
-  const auto stretched = [&](const Point& p, const Point& q) {
+  const auto distance2 = [&](const Point& p, const Point& q) {
     double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
-    if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides
+    if (px) dx = std::min(dx, g.width - dx);  // minimum image across periodic sides: a metric
     if (py) dy = std::min(dy, g.height - dy);
-    return dx * dx + dy * dy > limit2;
+    return dx * dx + dy * dy;
   };
-  m_tracker->breakBondsIf(id, position, stretched, m_parcels.tags());
+  m_tracker->breakBondsLongerThan(id, position, distance2, m_break_distance, m_parcels.tags());
 }
 
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }

@@ -109,8 +109,10 @@ TEST(AgglomerateTracker, MatchesBreadthFirstSearchOnRandomSequences) {
         const bool stick = r < 0.75;
         t.recordCollision(a, b, stick ? Outcome::Agglomerate : Outcome::Rebound);
         alive.insert(a), alive.insert(b);
-        if (stick) edges[a].insert(b), edges[b].insert(a);
-        else cut(a), cut(b);
+        if (stick)
+          edges[a].insert(b), edges[b].insert(a);
+        else
+          cut(a), cut(b);
       }
     }
     std::map<ParcelId, ParcelId> label;
@@ -150,7 +152,8 @@ TEST(FractalBody, GyrationDiameterScaling) {
   const double d2 = d * std::pow(n2 / 1.3, 1 / 1.8);
   EXPECT_NEAR(d2 / b1.diameter, 2.0, 1e-12);
   EXPECT_DOUBLE_EQ(b1.mass, 10 * m);
-  auto cfg = core::Config::fromString("agglomeration: {tracking: {move_as_one_body: true, fractal_dimension: 2.5}}\n");
+  auto cfg = core::Config::fromString(
+      "agglomeration: {tracking: {move_as_one_body: true, fractal_dimension: 2.5}}\n");
   const TrackingParams q = TrackingParams::fromYaml(cfg.root().child("agglomeration"));
   EXPECT_TRUE(q.move_as_one_body);
   EXPECT_DOUBLE_EQ(q.fractal_dimension, 2.5);
@@ -185,7 +188,9 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   t.bond(3, 4);
   // Place parcel id at x = id, so the predicate sees the ids.
   const std::vector<ParcelId> ids{4, 3, 2, 1};
-  const auto at_id = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(ids[k]), 0.0}; };
+  const auto at_id = [&](std::size_t k) {
+    return AgglomerateTracker::Point{static_cast<double>(ids[k]), 0.0};
+  };
   using Point = AgglomerateTracker::Point;
   const std::size_t broken = t.breakBondsIf(ids, at_id, [](const Point& p, const Point& q) {
     return std::min(p[0], q[0]) == 2.0 && std::max(p[0], q[0]) == 3.0;
@@ -199,7 +204,8 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   // Every remaining bond is offered (from each end; the removal pass re-checks only flagged parcels).
   std::vector<std::pair<ParcelId, ParcelId>> seen;
   t.breakBondsIf(ids, at_id, [&](const Point& p, const Point& q) {
-    const auto a = static_cast<ParcelId>(std::min(p[0], q[0])), b = static_cast<ParcelId>(std::max(p[0], q[0]));
+    const auto a = static_cast<ParcelId>(std::min(p[0], q[0])),
+               b = static_cast<ParcelId>(std::max(p[0], q[0]));
 #pragma omp critical
     seen.emplace_back(a, b);
     return false;
@@ -208,7 +214,8 @@ TEST(AgglomerateTracker, BreakBondsIfBreaksOnlyTheSelectedBonds) {
   seen.erase(std::unique(seen.begin(), seen.end()), seen.end());  // offered from both ends
   // Every tracked parcel needs a position: a missing one would compare against garbage.
   const std::vector<ParcelId> partial{1, 2, 3};
-  EXPECT_THROW(t.breakBondsIf(partial, at_id, [](const Point&, const Point&) { return false; }), std::logic_error);
+  EXPECT_THROW(t.breakBondsIf(partial, at_id, [](const Point&, const Point&) { return false; }),
+               std::logic_error);
   EXPECT_EQ(seen, (std::vector<std::pair<ParcelId, ParcelId>>{{1, 2}, {3, 4}}));
 }
 
@@ -250,22 +257,29 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
   b.removeParcel(5);  // a free slot before the reorder
   std::vector<ParcelId> order;
   for (int id = N - 1; id >= 0; id -= 2) order.push_back(id);  // half the ids, reversed
-  order.push_back(N + 50);                                       // an unknown id is ignored
+  order.push_back(N + 50);                                     // an unknown id is ignored
   a.reorder(order);
   EXPECT_EQ(observe(a, N), observe(b, N));
   EXPECT_EQ(a.parcelCount(), b.parcelCount());
   for (int k = 0; k < 300; ++k) {
     const ParcelId i = pick(rng), j = pick(rng);
     switch (k % 4) {
-      case 0: a.recordCollision(i, j, Outcome::Rebound), b.recordCollision(i, j, Outcome::Rebound); break;
-      case 1: a.removeParcel(i), b.removeParcel(i); break;
-      default: a.bond(i, j), b.bond(i, j);
+      case 0:
+        a.recordCollision(i, j, Outcome::Rebound), b.recordCollision(i, j, Outcome::Rebound);
+        break;
+      case 1:
+        a.removeParcel(i), b.removeParcel(i);
+        break;
+      default:
+        a.bond(i, j), b.bond(i, j);
     }
   }
   std::vector<ParcelId> tracked;
   for (int id = 0; id < N; ++id)
     if (b.agglomerateSize(id) > 0) tracked.push_back(id);
-  const auto x = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 37), 0.0}; };
+  const auto x = [&](std::size_t k) {
+    return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 37), 0.0};
+  };
   const auto far = [](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
     return std::abs(p[0] - q[0]) > 20.0;
   };
@@ -294,7 +308,9 @@ TEST(AgglomerateTracker, SlotHintsChangeNothingObservable) {
   for (auto& h : hints) h = static_cast<std::uint32_t>(rng());  // garbage, and some in range
   for (std::size_t k = 0; k < hints.size(); k += 2) hints[k] = static_cast<std::uint32_t>(k);
   double cut = 30.0;
-  const auto x = [&](std::size_t k) { return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 53), 0.0}; };
+  const auto x = [&](std::size_t k) {
+    return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 53), 0.0};
+  };
   const auto far = [&](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
     return std::abs(p[0] - q[0]) > cut;
   };
@@ -306,4 +322,66 @@ TEST(AgglomerateTracker, SlotHintsChangeNothingObservable) {
   }
   std::vector<std::uint32_t> wrong_size(tracked.size() + 1);
   EXPECT_THROW(a.breakBondsIf(tracked, x, far, wrong_size), std::invalid_argument);
+}
+
+// breakBondsLongerThan skips bonds it can prove short: it must break exactly what the full
+// check breaks, step after step, as parcels random-walk on a periodic square (minimum image),
+// bond, leave and come back, and as slots are renumbered.
+TEST(AgglomerateTracker, SkinCheckBreaksExactlyWhatTheFullCheckBreaks) {
+  constexpr int N = 400;
+  constexpr double L = 1.0, LIMIT = 0.08;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, N - 1);
+  // Every parcel moves ballistically at one speed in its own direction: all displacements
+  // are as large as the largest, and bonded pairs separate at up to twice the speed, so the
+  // skin's bound is tight (a skin check with too small a margin fails here).
+  constexpr double SPEED = 0.001;  // per step: skin / 2 = 0.01 is crossed every 10 steps
+  std::vector<AgglomerateTracker::Point> pos(N), dir(N);
+  const auto place = [&](int i) {
+    const double a = 2.0 * std::acos(-1.0) * unit(rng);
+    pos[i] = {unit(rng) * L, unit(rng) * L};
+    dir[i] = {SPEED * std::cos(a), SPEED * std::sin(a)};
+  };
+  for (int i = 0; i < N; ++i) place(i);
+  const auto d2 = [](const AgglomerateTracker::Point& p, const AgglomerateTracker::Point& q) {
+    double dx = std::abs(p[0] - q[0]), dy = std::abs(p[1] - q[1]);
+    dx = std::min(dx, L - dx);
+    dy = std::min(dy, L - dy);
+    return dx * dx + dy * dy;
+  };
+  AgglomerateTracker skin, full;
+  std::vector<ParcelId> ids(N);
+  for (int k = 0; k < N; ++k) ids[k] = k;
+  std::vector<std::uint32_t> hints(N, ~0u);
+  const auto at = [&](std::size_t k) { return pos[static_cast<std::size_t>(ids[k])]; };
+  std::size_t broken = 0;
+  for (int s = 0; s < 400; ++s) {
+    for (int i = 0; i < N; ++i) {  // move, wrapping
+      pos[i][0] = std::fmod(pos[i][0] + dir[i][0] + L, L);
+      pos[i][1] = std::fmod(pos[i][1] + dir[i][1] + L, L);
+    }
+    for (int b = 0; b < 500; ++b) {  // bonds between near parcels, as collisions make them
+      const int i = pick(rng), j = pick(rng);
+      if (d2(pos[i], pos[j]) < LIMIT * LIMIT) skin.bond(i, j), full.bond(i, j);
+    }
+    if (s % 7 == 3) {  // a parcel leaves and a new one of the same id enters elsewhere
+      const int i = pick(rng);
+      skin.removeParcel(i), full.removeParcel(i);
+      place(i);
+      skin.addParcel(i), full.addParcel(i);
+    }
+    if (s % 50 == 25) std::shuffle(ids.begin(), ids.end(), rng), skin.reorder(ids);
+    const std::size_t a = skin.breakBondsLongerThan(ids, at, d2, LIMIT, hints);
+    const std::size_t b =
+        full.breakBondsIf(ids, at, [&](const auto& p, const auto& q) { return d2(p, q) > LIMIT * LIMIT; });
+    ASSERT_EQ(a, b) << "step " << s;
+    ASSERT_EQ(skin.bonds(), full.bonds()) << "step " << s;
+    broken += a;
+  }
+  EXPECT_GT(broken, 300u) << "the test must break bonds to test anything";
+  EXPECT_GT(skin.bondCount(), 500u);
+  EXPECT_LT(skin.fullBondChecks(), 200u) << "the skin saved no full check";
+  EXPECT_GT(skin.fullBondChecks(), 10u) << "displacements beyond the skin must force full checks";
+  RecordProperty("full_checks", std::to_string(skin.fullBondChecks()));
 }
