@@ -2,7 +2,8 @@
 // per cell, 1 um, di_felice drag, NTC in 2 x 2 sub-cells, walls + periodic top/bottom so the
 // population stays fixed; in quiescent gas, and as ntc_flowing with the gas rising at 1 m/s
 // so that the sort has parcels to move), and collisions resolved per second in a cooling box
-// (1e5 parcels, eps_s = 0.05, e = 0.9). Threads: set OMP_NUM_THREADS.
+// (1e5 parcels, eps_s = 0.05, e = 0.9). Threads: set OMP_NUM_THREADS; threadScaling measures
+// the 2-thread speed-up itself, alternating 1 and 2 threads within one run.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
