@@ -64,10 +64,7 @@ nlohmann::json wallTimeJson(const WallTimes& w, const Simulation& sim) {
   nlohmann::json j = {
       {"particles", w.particles}, {"coupling", w.coupling}, {"gas", w.gas}, {"output", w.output}};
   if (const dsmc::ParticlePhase* phase = sim.particles().dsmcPhase()) {
-    const auto& s = phase->stageTimes();
-    j["particle_stages"] = {{"sort", s.sort},         {"collide", s.collide}, {"bonds", s.bonds},
-                            {"cohesion", s.cohesion}, {"push", s.push},       {"walls", s.walls},
-                            {"inject", s.inject}};
+    for (const auto& [name, seconds] : phase->stageTimes().named()) j["particle_stages"][name] = seconds;
   }
   return j;
 }
@@ -75,11 +72,12 @@ nlohmann::json wallTimeJson(const WallTimes& w, const Simulation& sim) {
 std::string wallTimeText(const WallTimes& w, const Simulation& sim) {
   std::string text = fmt::format("wall time by part: particles {:.1f} s", w.particles);
   if (const dsmc::ParticlePhase* phase = sim.particles().dsmcPhase()) {
-    const auto& s = phase->stageTimes();
-    text += fmt::format(
-        " (sort {:.1f}, collide {:.1f}, bonds {:.1f}, cohesion {:.1f}, push {:.1f}, walls {:.1f}, "
-        "inject {:.1f})",
-        s.sort, s.collide, s.bonds, s.cohesion, s.push, s.walls, s.inject);
+    const char* separator = " (";
+    for (const auto& [name, seconds] : phase->stageTimes().named()) {
+      text += fmt::format("{}{} {:.1f}", separator, name, seconds);
+      separator = ", ";
+    }
+    text += ")";
   }
   return text +
          fmt::format(", coupling {:.1f} s, gas {:.1f} s, output {:.1f} s", w.coupling, w.gas, w.output);

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/Lap.hpp"
+
 namespace riser::app {
 namespace {
 
@@ -32,26 +34,11 @@ Simulation::Simulation(Case& c)
   m_gas->setPorosity(m_porosity);
 }
 
-namespace {
-/// Adds the seconds since the last lap (or construction) to a WallTimes entry.
-class Lap {
- public:
-  void operator()(double& into) {
-    const auto now = std::chrono::steady_clock::now();
-    into += std::chrono::duration<double>(now - m_last).count();
-    m_last = now;
-  }
-
- private:
-  std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
-};
-}  // namespace
-
 void Simulation::gasStep() {
   const double dt = m_case.gas.time_step;
   const std::uint64_t steps_before = m_particles->stepIndex();
   const double parcels_before = static_cast<double>(m_particles->parcels().size());
-  Lap lap;
+  core::Lap lap;
   m_particles->advance(m_gas->view(), dt);
   lap(m_times.particles);
   // Parcel-steps for the throughput figure: parcels at the start of the gas step times its sub-steps.
@@ -329,7 +316,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   m_times = {};
   while (static_cast<long>(m_gas_steps) < end_step && !stop.load()) {
     gasStep();
-    Lap lap;
+    core::Lap lap;
     const long step = static_cast<long>(m_gas_steps);
     if (step % series_every == 0) checkParcels();
     sample(step);
@@ -340,7 +327,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
     if (progress) progress->update(m_time, step, static_cast<long>(m_particles->parcels().size()));
   }
   if (progress) progress->done();
-  Lap lap;
+  core::Lap lap;
   if (!checkpoint.empty()) saveCheckpoint(checkpoint, out.written());
   lap(m_times.output);
   RunTotals t;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <ranges>
 #include <stdexcept>
 
 namespace riser::dsmc {
@@ -126,15 +127,11 @@ std::size_t Parcels::firstCellOf(int part, int parts) const {
   const std::size_t n_cells = (m_bin_start.size() - 1) / m_subcells;
   if (part >= parts) return n_cells;
   const std::size_t target = size() * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
-  std::size_t lo = 0, hi = n_cells;  // first c with cellStart(c) >= target (cellStart is non-decreasing)
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (cellStart(mid) < target)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
+  // cellStart is non-decreasing in c: binary search for the first c with cellStart(c) >= target.
+  const auto cells = std::views::iota(std::size_t{0}, n_cells);
+  const auto first =
+      std::ranges::partition_point(cells, [&](std::size_t c) { return cellStart(c) < target; });
+  return static_cast<std::size_t>(first - cells.begin());
 }
 
 template <class T>

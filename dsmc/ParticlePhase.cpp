@@ -1,12 +1,11 @@
 #include "dsmc/ParticlePhase.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/Config.hpp"
+#include "core/Lap.hpp"
 #include "dsmc/CollisionSchemes.hpp"
 #include "dsmc/Porosity.hpp"
 #include "dsmc/drag/DragLaws.hpp"
@@ -88,12 +87,7 @@ void ParticlePhase::breakStretchedBonds() {
 void ParticlePhase::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
 
 void ParticlePhase::step(const gas::GasFieldView& gas, double dt) {
-  double clock = omp_get_wtime();
-  const auto lap = [&clock](double& stage) {  // ~20 ns a call, 8 calls a step
-    const double now = omp_get_wtime();
-    stage += now - clock;
-    clock = now;
-  };
+  core::Lap lap;  // 8 laps a step
   const Binning binning = m_collisions.binning();
   m_parcels.sortByBin(binning);
   lap(m_times.sort);
@@ -136,9 +130,9 @@ void ParticlePhase::advance(const gas::GasFieldView& gas, double dt_gas) {
   const auto n = static_cast<long>(std::ceil(dt_gas / m_setup.particles.time_step * (1.0 - 1e-12)));
   const double dt = dt_gas / static_cast<double>(std::max(1L, n));
   for (long k = 0; k < std::max(1L, n); ++k) step(gas, dt);
-  const double start = omp_get_wtime();
+  core::Lap lap;
   breakStretchedBonds();
-  m_times.bonds += omp_get_wtime() - start;
+  lap(m_times.bonds);
 }
 
 void ParticlePhase::porosity(std::span<double> eps_g) const {

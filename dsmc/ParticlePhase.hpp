@@ -8,9 +8,11 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "agglomeration/AgglomerateTracker.hpp"
@@ -105,7 +107,21 @@ class ParticlePhase {
   /// bonds: the tracker's share (collision events, parcels leaving, rule 4).
   struct StageTimes {
     double sort = 0.0, collide = 0.0, bonds = 0.0, cohesion = 0.0, push = 0.0, walls = 0.0, inject = 0.0;
-    double total() const { return sort + collide + bonds + cohesion + push + walls + inject; }
+    /// (name, seconds) of every stage, in step order (for the run log and summary.json).
+    std::array<std::pair<const char*, double>, 7> named() const {
+      return {{{"sort", sort},
+               {"collide", collide},
+               {"bonds", bonds},
+               {"cohesion", cohesion},
+               {"push", push},
+               {"walls", walls},
+               {"inject", inject}}};
+    }
+    double total() const {
+      double t = 0.0;
+      for (const auto& [name, seconds] : named()) t += seconds;
+      return t;
+    }
   };
   const StageTimes& stageTimes() const { return m_times; }
   void resetStageTimes() { m_times = {}; }

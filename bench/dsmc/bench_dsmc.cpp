@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -105,16 +106,15 @@ void threadScaling(benchmark::State& state) {
     two.push_back(block(2));
   }
   omp_set_num_threads(max_threads);
-  const auto median_ratio = [&](double Times::*stage) {
+  // Median over the iterations of time(1 thread) / time(2 threads) of a stage, or of the step.
+  const auto median_ratio = [&](auto seconds) {
     std::vector<double> r;
-    for (std::size_t i = 0; i < one.size(); ++i) r.push_back(one[i].*stage / two[i].*stage);
+    for (std::size_t i = 0; i < one.size(); ++i)
+      r.push_back(std::invoke(seconds, one[i]) / std::invoke(seconds, two[i]));
     std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
     return r[r.size() / 2];
   };
-  std::vector<double> total;
-  for (std::size_t i = 0; i < one.size(); ++i) total.push_back(one[i].total() / two[i].total());
-  std::nth_element(total.begin(), total.begin() + static_cast<long>(total.size() / 2), total.end());
-  state.counters["speedup"] = total[total.size() / 2];
+  state.counters["speedup"] = median_ratio([](const Times& t) { return t.total(); });
   state.counters["sort"] = median_ratio(&Times::sort);
   state.counters["collide"] = median_ratio(&Times::collide);
   state.counters["push"] = median_ratio(&Times::push);

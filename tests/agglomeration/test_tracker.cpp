@@ -239,6 +239,24 @@ Observed observe(const AgglomerateTracker& t, int n) {
   return o;
 }
 
+/// Gives a and b the same `count` random bonds among the ids 0..n-1.
+void bondBoth(AgglomerateTracker& a, AgglomerateTracker& b, int n, int count, std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  for (int k = 0; k < count; ++k) {
+    const ParcelId i = pick(rng), j = pick(rng);
+    a.bond(i, j);
+    b.bond(i, j);
+  }
+}
+
+/// The ids among 0..n-1 that t tracks.
+std::vector<ParcelId> trackedIds(const AgglomerateTracker& t, int n) {
+  std::vector<ParcelId> tracked;
+  for (int id = 0; id < n; ++id)
+    if (t.agglomerateSize(id) > 0) tracked.push_back(id);
+  return tracked;
+}
+
 }  // namespace
 
 // reorder() only moves memory: a reordered tracker and an untouched copy stay equal
@@ -248,11 +266,7 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick(0, N - 1);
   AgglomerateTracker a, b;
-  for (int k = 0; k < 1200; ++k) {
-    const ParcelId i = pick(rng), j = pick(rng);
-    a.bond(i, j);
-    b.bond(i, j);
-  }
+  bondBoth(a, b, N, 1200, rng);
   a.removeParcel(5);
   b.removeParcel(5);  // a free slot before the reorder
   std::vector<ParcelId> order;
@@ -274,9 +288,7 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
         a.bond(i, j), b.bond(i, j);
     }
   }
-  std::vector<ParcelId> tracked;
-  for (int id = 0; id < N; ++id)
-    if (b.agglomerateSize(id) > 0) tracked.push_back(id);
+  const std::vector<ParcelId> tracked = trackedIds(b, N);
   const auto x = [&](std::size_t k) {
     return AgglomerateTracker::Point{static_cast<double>(tracked[k] % 37), 0.0};
   };
@@ -294,16 +306,9 @@ TEST(AgglomerateTracker, ReorderChangesNothingObservable) {
 TEST(AgglomerateTracker, SlotHintsChangeNothingObservable) {
   constexpr int N = 300;
   std::mt19937_64 rng(11);
-  std::uniform_int_distribution<int> pick(0, N - 1);
   AgglomerateTracker a, b;
-  for (int k = 0; k < 900; ++k) {
-    const ParcelId i = pick(rng), j = pick(rng);
-    a.bond(i, j);
-    b.bond(i, j);
-  }
-  std::vector<ParcelId> tracked;
-  for (int id = 0; id < N; ++id)
-    if (b.agglomerateSize(id) > 0) tracked.push_back(id);
+  bondBoth(a, b, N, 900, rng);
+  const std::vector<ParcelId> tracked = trackedIds(b, N);
   std::vector<std::uint32_t> hints(tracked.size());
   for (auto& h : hints) h = static_cast<std::uint32_t>(rng());  // garbage, and some in range
   for (std::size_t k = 0; k < hints.size(); k += 2) hints[k] = static_cast<std::uint32_t>(k);
