@@ -2,6 +2,13 @@
 # Every test executable is discovered into CTest with its module's label. Tests that take
 # long carry the extra label "long" (run by ./test.sh too, see README); they are registered
 # with add_test in their module's CMakeLists.txt, because of the label list (below).
+# Every test writes its scratch files under this build's own directory (TMPDIR is what
+# std::filesystem::temp_directory_path reads), so two build trees running their suites at
+# once never share a fixed /tmp name.
+set(RISER_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${RISER_TEST_TMPDIR})
+set(RISER_TEST_ENV "TMPDIR=${RISER_TEST_TMPDIR}")
+
 function(riser_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -17,6 +24,7 @@ function(riser_add_test name)
   # is registered directly with add_test (tests/dsmc, tests/gas, tests/dem).
   string(REPLACE ";" "\\;" labels "${T_LABELS}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT}
+                                              ENVIRONMENT "${RISER_TEST_ENV}"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 

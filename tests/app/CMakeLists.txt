@@ -14,13 +14,13 @@ target_compile_definitions(app_regression_tests PRIVATE RISER_BINARY="$<TARGET_F
                                                          RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_regression_tests riser)
 add_test(NAME RiserRegression.ReducedBaseCase COMMAND app_regression_tests)
-set_tests_properties(RiserRegression.ReducedBaseCase PROPERTIES LABELS "app;long" TIMEOUT 1800)
+set_tests_properties(RiserRegression.ReducedBaseCase PROPERTIES LABELS "app;long" TIMEOUT 1800 ENVIRONMENT "${RISER_TEST_ENV}")
 
 # `riser sweep --emit-slurm` against a real Slurm on localhost (slurm-wlm + munge, root);
 # exit 77 = cannot run here, which CTest reports as skipped.
 add_test(NAME Sweep.SlurmJobArrayOnLocalhost
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_localhost_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}/tests/data/tiny_riser.yaml)
-set_tests_properties(Sweep.SlurmJobArrayOnLocalhost PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(Sweep.SlurmJobArrayOnLocalhost PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
 
 # Every input runs for a few gas steps (CONVENTIONS.md, pattern 14).
 file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
@@ -33,7 +33,7 @@ foreach(input ${input_files})
              COMMAND riser run ${input} --out ${CMAKE_CURRENT_BINARY_DIR}/input_runs/${name} --overwrite --no-post --threads 1
                      --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4)
   endif()
-  set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300)
+  set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
 
 # docs/input-reference.md is generated from the code; it must not drift.
@@ -41,7 +41,7 @@ find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SYSTEM_PYTHON3)
   add_test(NAME input_reference_up_to_date
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/input_reference.py $<TARGET_FILE:riser> --check)
-  set_tests_properties(input_reference_up_to_date PROPERTIES LABELS "app")
+  set_tests_properties(input_reference_up_to_date PROPERTIES LABELS "app" ENVIRONMENT "${RISER_TEST_ENV}")
 endif()
 
 # collision.model: dem through the run driver (inputs/dem_small_riser.yaml).
@@ -56,7 +56,7 @@ riser_add_test(app_dem_tests
 add_test(NAME App.BitIdentityWithReferences
          COMMAND ${PROJECT_SOURCE_DIR}/tests/app/bit_identity_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/bit_identity)
-set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
 
 # Issue #25: h5py, `riser post`, `riser status` and run.xmf (ParaView, if installed) on a
 # running run see a consistent file, and the run they watched is identical to one nobody watched.
@@ -64,7 +64,7 @@ if(SYSTEM_PYTHON3)
   add_test(NAME App.WatchARunningRun
            COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/watch_running_run.py $<TARGET_FILE:riser>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/watch_running_run)
-  set_tests_properties(App.WatchARunningRun PROPERTIES LABELS "app" TIMEOUT 600 SKIP_RETURN_CODE 77)
+  set_tests_properties(App.WatchARunningRun PROPERTIES LABELS "app" TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
 endif()
 
 # Tracers in a developing channel keep a uniform concentration at the walls (issue #18,
@@ -75,4 +75,4 @@ target_compile_definitions(app_tracer_tests PRIVATE RISER_BINARY="$<TARGET_FILE:
                                                      RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tracer_tests riser)
 add_test(NAME TracerChannel.WallColumnsKeepTheInletConcentration COMMAND app_tracer_tests)
-set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200)
+set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200 ENVIRONMENT "${RISER_TEST_ENV}")

@@ -13,4 +13,4 @@ target_compile_definitions(dem_verify PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(dem_long_tests test_long.cpp)
 target_link_libraries(dem_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
 add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
-set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 480)
+set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 480 ENVIRONMENT "${RISER_TEST_ENV}")

@@ -18,7 +18,7 @@ target_compile_definitions(dsmc_long_tests PRIVATE RISER_TEST_DATA="${CMAKE_CURR
                                                    RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(case E08 E095 ProbabilitySchemeE06 MoreParcelsE06)
   add_test(NAME HaffLong.${case} COMMAND dsmc_long_tests --gtest_filter=HaffLong.${case})
-  set_tests_properties(HaffLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 600)
+  set_tests_properties(HaffLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 600 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
 add_executable(dsmc_verify run_verification.cpp)
 target_link_libraries(dsmc_verify PRIVATE riser_dsmc riser_warnings)

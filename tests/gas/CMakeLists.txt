@@ -12,7 +12,7 @@ add_executable(gas_cavity_tests test_cavity.cpp)
 target_link_libraries(gas_cavity_tests PRIVATE riser_gas GTest::gtest GTest::gtest_main riser_warnings)
 target_compile_definitions(gas_cavity_tests PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 add_test(NAME GasCavity.Re100CentrelinesMatchGhia COMMAND gas_cavity_tests --gtest_filter=GasCavity.Re100CentrelinesMatchGhia)
-set_tests_properties(GasCavity.Re100CentrelinesMatchGhia PROPERTIES LABELS "gas;long" TIMEOUT 480)
+set_tests_properties(GasCavity.Re100CentrelinesMatchGhia PROPERTIES LABELS "gas;long" TIMEOUT 480 ENVIRONMENT "${RISER_TEST_ENV}")
 
 # Not a test: runs the cavity at Re = 100/400/1000 and writes the centreline CSVs used by
 # scripts/gas_plots.py and the deviations quoted in docs/gas.md.
