@@ -13,8 +13,9 @@ TrackingParams TrackingParams::fromYaml(const core::Node& agglomeration_section)
   const core::Node s = agglomeration_section.child("tracking");
   TrackingParams p;
   p.enabled = s.flag("enabled", p.enabled, "record agglomerate bonds (parcel ids)");
-  p.move_as_one_body = s.flag("move_as_one_body", p.move_as_one_body,
-                              "bonded parcels move as one body with combined mass and fractal diameter");
+  p.move_as_one_body =
+      s.flag("move_as_one_body", p.move_as_one_body,
+             "bonded parcels move and collide as one body with combined mass and fractal diameter");
   p.fractal_dimension =
       s.number("fractal_dimension", p.fractal_dimension, core::Range{1.0, 3.0, false, false},
                "D_f in d_eff = d (N/k_f)^(1/D_f) (DLCA: 1.8)");

@@ -6,7 +6,8 @@
 ///  - bond: an agglomerating collision of parcels a, b records the bond a-b.
 ///  - release: a rebounding collision breaks every bond of both colliding parcels: in seed
 ///    000's model an agglomerate is parcels moving with a common velocity, and a rebound gives
-///    the parcel a velocity of its own, i.e. it has separated from its partners.
+///    the parcel a velocity of its own, i.e. it has separated from its partners. (With
+///    move_as_one_body a body rebounds whole, and dsmc::DsmcStep releases none of its members.)
 ///  - removeParcel: a parcel that leaves the domain takes its bonds with it.
 ///  - break stretched bonds: a bond breaks when its two parcels are farther apart than
 ///    `break_separation` collision sub-cell diagonals (breakBondsLongerThan, called by

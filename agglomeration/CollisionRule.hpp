@@ -14,10 +14,13 @@ struct CollisionPair {
   Eigen::Vector3d v_i;     ///< velocity of particle i, m/s
   Eigen::Vector3d v_j;     ///< velocity of particle j, m/s
   Eigen::Vector3d normal;  ///< unit vector from the centre of i to the centre of j at contact
-  double m_i = 0.0;        ///< mass of one real particle i, kg
-  double m_j = 0.0;        ///< mass of one real particle j, kg
-  double d_i = 0.0;        ///< diameter of i, m
-  double d_j = 0.0;        ///< diameter of j, m
+  double m_i = 0.0;        ///< mass of one real particle i, or of the rigid body it belongs to, kg
+  double m_j = 0.0;        ///< mass of one real particle j, or of the rigid body it belongs to, kg
+  double d_i = 0.0;        ///< diameter of i (the primary at the contact), m
+  double d_j = 0.0;        ///< diameter of j (the primary at the contact), m
+  /// Reduced mass of the two primaries in contact when i or j is part of a rigid body
+  /// (dsmc/BodyTable.hpp), kg; 0 when both are single particles, i.e. reducedMass().
+  double contact_reduced_mass = 0.0;
 
   /// Normal approach speed (v_i - v_j)·n, positive when the pair closes (seed 000 Eq. 15 LHS).
   double normalApproachSpeed() const { return (v_i - v_j).dot(normal); }

@@ -40,6 +40,8 @@ double EnergyCriterion::criticalVelocity(double reduced_mass) const {
 Outcome EnergyCriterion::collide(CollisionPair& pair) const {
   const double g_n = pair.normalApproachSpeed();
   if (g_n <= 0.0) return Outcome::Rebound;
+  // seed 004 Eq. (2) with m the pair's reduced mass: the two bodies' when a rigid body takes
+  // part (W is still that of the two primaries in contact).
   const double vcrit2 = m_vcrit2_times_mass / pair.reducedMass();
   if (g_n * g_n <= vcrit2) {
     stickTogether(pair, m_p.sticking);

@@ -35,6 +35,7 @@ struct IwadateHorioParams {
 double iwadateHorioCriticalVelocity(const IwadateHorioParams& params, double diameter);
 
 /// Sticks (common velocity, Eq. 16) when 0 < (v_i - v_j)·n <= v_cr (Eq. 15), else rebounds with e.
+/// With a rigid body in the pair v_cr is scaled to the bodies' reduced mass (criticalVelocity).
 class IwadateHorio final : public CollisionRule {
  public:
   explicit IwadateHorio(const IwadateHorioParams& params);
@@ -43,6 +44,9 @@ class IwadateHorio final : public CollisionRule {
   std::string_view name() const override { return "iwadate_horio"; }
   /// v_cr for two spheres of diameter d, m/s.
   double criticalVelocity(double diameter) const { return m_velocity_times_d / diameter; }
+  /// v_cr of the pair: criticalVelocity(d), times sqrt(mu_contact / mu) when a rigid body takes
+  /// part (CollisionPair::contact_reduced_mass), since Eq. (14) is an energy balance.
+  double criticalVelocity(double diameter, const CollisionPair& pair) const;
   /// Registry factory.
   static std::unique_ptr<CollisionRule> make(const core::Node& section, const CohesionParams& cohesion,
                                              const ParticleMaterial& material);

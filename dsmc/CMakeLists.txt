@@ -3,6 +3,7 @@
 # periodic-box verification cases. Depends on particles, agglomeration, gas and core, never
 # on dem/ (CONVENTIONS.md, patterns 15-16). See README.md.
 add_library(riser_dsmc
+  BodyTable.cpp
   CollisionOperator.cpp
   CollisionSchemes.cpp
   NoTimeCounter.cpp

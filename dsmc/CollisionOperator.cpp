@@ -12,6 +12,7 @@
 #include "core/Constants.hpp"
 #include "core/Hdf5.hpp"
 #include "core/Simd.hpp"
+#include "dsmc/BodyTable.hpp"
 
 namespace riser::dsmc {
 
@@ -55,7 +56,8 @@ double carnahanStarling(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * 
 SubcellCollider::SubcellCollider(particles::Parcels& parcels, std::size_t begin, std::size_t count,
                                  double kernel_per_weight, const agglomeration::CollisionRule& rule,
                                  std::uint64_t seed, std::uint64_t step, std::uint64_t bin,
-                                 std::vector<CollisionEvent>* events, const StepBounds& bounds)
+                                 std::vector<CollisionEvent>* events, const StepBounds& bounds,
+                                 const BodyTable* bodies)
     : m_u(parcels.u().data() + begin),
       m_v(parcels.v().data() + begin),
       m_w(parcels.w().data() + begin),
@@ -63,6 +65,7 @@ SubcellCollider::SubcellCollider(particles::Parcels& parcels, std::size_t begin,
       m_rho(parcels.density().data() + begin),
       m_weight(parcels.weight().data() + begin),
       m_id(parcels.id().data() + begin),
+      m_begin(begin),
       m_events(events),
       m_count(count),
       m_kernel_per_weight(kernel_per_weight),
@@ -72,7 +75,16 @@ SubcellCollider::SubcellCollider(particles::Parcels& parcels, std::size_t begin,
       m_pairs(seed, core::Stream::CollisionPairs, step, bin),
       m_acceptance(seed, core::Stream::CollisionAcceptance, step, bin),
       m_geometry(seed, core::Stream::CollisionGeometry, step, bin) {
-  if (parcels.uniformProperties()) {  // a monodisperse phase: no pass needed
+  if (bodies != nullptr && !bodies->empty()) {
+    const std::uint32_t* body = bodies->bodyOf().data() + begin;
+    bool any = false;
+    for (std::size_t k = 0; k < m_count; ++k) any |= body[k] != BodyTable::NONE;
+    if (any) {  // else the sub-cell is one of single parcels only: the plain path
+      m_body = body;
+      m_bodies = bodies;
+    }
+  }
+  if (parcels.uniformProperties() && m_body == nullptr) {  // a monodisperse phase: no pass needed
     // From parcel 0, which stays in cache (this sub-cell's own entries would be a miss).
     m_max_weight = parcels.weight()[0];
     m_max_diameter = parcels.diameter()[0];
@@ -85,7 +97,7 @@ SubcellCollider::SubcellCollider(particles::Parcels& parcels, std::size_t begin,
     dmax = m_d[k] > dmax ? m_d[k] : dmax;
   }
   m_max_weight = wmax;
-  m_max_diameter = dmax;
+  m_max_diameter = m_body == nullptr ? dmax : majorantDiameter();
 }
 
 double SubcellCollider::relativeSpeed(std::size_t a, std::size_t b) const {
@@ -127,8 +139,62 @@ double SubcellCollider::maxRelativeSpeed() const {
 }
 
 double SubcellCollider::crossSection(std::size_t a, std::size_t b) const {
+  if (m_body != nullptr) return bodyCrossSection(a, b);
   const double r = 0.5 * (m_d[a] + m_d[b]);
   return core::PI * r * r;
+}
+
+// A body of n members meets an outsider through n member pairs of one relative speed (the
+// members move as one), so each pair carries sigma_AB / (n_A n_B) and the entities' total is
+// the fractal pi ((d_A + d_B)/2)^2 (docs/dsmc.md, "Rigid bodies").
+double SubcellCollider::bodyCrossSection(std::size_t a, std::size_t b) const {
+  const std::uint32_t A = m_body[a], B = m_body[b];
+  if (A != BodyTable::NONE && A == B) return 0.0;  // one body moves as one: its members never meet
+  double d_a = m_d[a], n_a = 1.0, d_b = m_d[b], n_b = 1.0;
+  if (A != BodyTable::NONE) {
+    d_a = m_bodies->body(A).diameter;
+    n_a = m_bodies->body(A).count;
+  }
+  if (B != BodyTable::NONE) {
+    d_b = m_bodies->body(B).diameter;
+    n_b = m_bodies->body(B).count;
+  }
+  const double r = 0.5 * (d_a + d_b);
+  return core::PI * r * r / (n_a * n_b);
+}
+
+// pi ((d_A + d_B)/2)^2 / (n_A n_B) <= pi ((s_A + s_B)/2)^2 <= pi max(s)^2 with s = d_body/sqrt(n),
+// because (d_A + d_B)/sqrt(n_A n_B) = s_A/sqrt(n_B) + s_B/sqrt(n_A) <= s_A + s_B (n >= 1).
+double SubcellCollider::majorantDiameter() const {
+  double s = 0.0;
+  for (std::size_t k = 0; k < m_count; ++k)
+    s = std::max(s, m_body[k] == BodyTable::NONE ? m_d[k] : m_bodies->body(m_body[k]).bound_diameter);
+  return s;
+}
+
+double SubcellCollider::entityMass(std::size_t k) const {
+  if (m_body != nullptr && m_body[k] != BodyTable::NONE) return m_bodies->body(m_body[k]).mass;
+  return core::sphereMass(m_d[k], m_rho[k]);
+}
+
+void SubcellCollider::setVelocity(std::size_t k, const Eigen::Vector3d& before,
+                                  const Eigen::Vector3d& after) {
+  if (m_body == nullptr || m_body[k] == BodyTable::NONE) {
+    m_u[k] = after.x();
+    m_v[k] = after.y();
+    m_w[k] = after.z();
+    return;
+  }
+  // The body is rigid and carries no spin (the impulse acts through its centre of mass), so
+  // every member takes the same change: sum_k m_k dv = M_1 dv, the rule's impulse. All members
+  // are in this sub-cell (BodyTable).
+  const Eigen::Vector3d dv = after - before;
+  for (const std::uint32_t member : m_bodies->members(m_bodies->body(m_body[k]))) {
+    const std::size_t j = member - m_begin;
+    m_u[j] += dv.x();
+    m_v[j] += dv.y();
+    m_w[j] += dv.z();
+  }
 }
 
 double SubcellCollider::maxCrossSection() const { return core::PI * m_max_diameter * m_max_diameter; }
@@ -162,15 +228,15 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
   pair.normal = normal;  // from a towards b: (v_a - v_b).n = |g| cos(chi) > 0
   pair.d_i = m_d[a];
   pair.d_j = m_d[b];
-  pair.m_i = core::sphereMass(m_d[a], m_rho[a]);
-  pair.m_j = core::sphereMass(m_d[b], m_rho[b]);
+  pair.m_i = entityMass(a);
+  pair.m_j = entityMass(b);
+  if (m_body != nullptr && (m_body[a] != BodyTable::NONE || m_body[b] != BodyTable::NONE)) {
+    const double m_a = core::sphereMass(m_d[a], m_rho[a]), m_b = core::sphereMass(m_d[b], m_rho[b]);
+    pair.contact_reduced_mass = m_a * m_b / (m_a + m_b);  // for rules with a mass-dependent v_cr
+  }
   const auto outcome = m_rule.collide(pair);
-  m_u[a] = pair.v_i.x();
-  m_v[a] = pair.v_i.y();
-  m_w[a] = pair.v_i.z();
-  m_u[b] = pair.v_j.x();
-  m_v[b] = pair.v_j.y();
-  m_w[b] = pair.v_j.z();
+  setVelocity(a, va, pair.v_i);
+  setVelocity(b, vb, pair.v_j);
   ++m_collisions;
   const bool agglomerated = outcome == agglomeration::Outcome::Agglomerate;
   if (agglomerated) ++m_agglomerating;
@@ -186,7 +252,8 @@ CollisionOperator::CollisionOperator(const core::Grid& grid, const CollisionPara
   m_counters.resize(grid.cells());
 }
 
-void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step) {
+void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uint64_t seed,
+                                std::uint64_t step, const BodyTable* bodies) {
   // The pair kernel and the velocity update treat both parcels as W replicas of one pair:
   // with W_a != W_b the update changes the total momentum by (W_a - W_b) m_a dv_a. Every
   // path that adds parcels uses particles.real_per_parcel, so unequal weights mean a caller
@@ -196,6 +263,8 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
         "DSMC collisions need parcels of equal weight (particles.real_per_parcel): the pair update conserves "
         "momentum only when both parcels stand for the same number of real particles");
   }
+  if (bodies != nullptr && bodies->bodyOf().size() != parcels.size())
+    throw std::logic_error("CollisionOperator: the body table was built for another set of parcels");
   const particles::Binning bins = binning();
   const std::size_t n_cells = m_grid->cells();
   const std::size_t n_sub = static_cast<std::size_t>(bins.subcellsPerCell());
@@ -234,7 +303,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
         const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
         if (n < 2) continue;
         SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
-                            m_log_events ? &m_events[c] : nullptr, bounds);
+                            m_log_events ? &m_events[c] : nullptr, bounds, bodies);
         m_scheme->collideSubcell(sub);
         cell_collisions += sub.m_collisions;
         cell_agglomerating += sub.m_agglomerating;

@@ -71,7 +71,10 @@ class CollisionOperator {
   particles::Binning binning() const { return {m_grid, m_params.subcells_x, m_params.subcells_y}; }
   /// One DSMC step of length dt over all sub-cells. `parcels` must be sorted with
   /// binning(). `step` is the global particle-step index (part of the random key).
-  void collide(particles::Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step);
+  /// `bodies`: the rigid bodies among the parcels, built after that sort (nullptr: none;
+  /// tracking.move_as_one_body), whose members collide as one (SubcellCollider).
+  void collide(particles::Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step,
+               const BodyTable* bodies = nullptr);
 
   const CollisionCounters& counters() const { return m_counters; }
   void resetCounters() { m_counters.reset(); }

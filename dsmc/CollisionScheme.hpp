@@ -18,6 +18,7 @@ class Parcels;
 
 namespace riser::dsmc {
 
+class BodyTable;
 
 /// The framework's view of one sub-cell during one step, handed to a scheme. Indices a, b
 /// are local to the sub-cell, 0 <= a < size(). Not thread-shared: one per sub-cell visit.
@@ -43,9 +44,13 @@ class SubcellCollider {
   /// The load above which the framework warns (noteLoad); a sub-cell skipped on bounds
   /// must have had its bound at or below it, so that the warning is unchanged.
   double loadLimit() const { return m_load_limit; }
-  /// Collision cross-section pi ((d_a + d_b)/2)^2 of the pair, m^2.
+  /// Collision cross-section pi ((d_a + d_b)/2)^2 of the pair, m^2. A member of a rigid body
+  /// (BodyTable) counts with the body's collision diameter, and the pair's share of it:
+  /// sigma_AB / (n_A n_B) for the n_A n_B member pairs of entities A, B (n = 1 for a single
+  /// parcel), 0 within one body (docs/dsmc.md, "Rigid bodies").
   double crossSection(std::size_t a, std::size_t b) const;
-  /// Largest cross-section in the sub-cell, m^2.
+  /// An upper bound of crossSection() over the sub-cell's pairs, pi s_max^2 with s = d for a
+  /// single parcel and d_body / sqrt(n) for a member (exact for single parcels), m^2.
   double maxCrossSection() const;
   /// P_ab / (sigma_ab g_ab): probability per unit (cross-section x relative speed) that a given
   /// parcel of the pair meets one real particle of the other in the step,
@@ -63,7 +68,8 @@ class SubcellCollider {
     return k >= a ? k + 1 : k;
   }
   /// Resolves a collision of a with b: impact parameter sampled uniformly on the
-  /// cross-section, outcome from the CollisionRule, velocities written back, counted.
+  /// cross-section, outcome from the CollisionRule, velocities written back, counted. A member
+  /// of a rigid body collides with the body's mass, and every member takes its velocity change.
   void collide(std::size_t a, std::size_t b);
   /// Reports the per-parcel collision probability (or candidate load) the scheme used, for
   /// the time-step warning.
@@ -86,7 +92,16 @@ class SubcellCollider {
   };
   SubcellCollider(particles::Parcels& parcels, std::size_t begin, std::size_t count, double kernel_per_weight,
                   const agglomeration::CollisionRule& rule, std::uint64_t seed, std::uint64_t step,
-                  std::uint64_t bin, std::vector<CollisionEvent>* events, const StepBounds& bounds);
+                  std::uint64_t bin, std::vector<CollisionEvent>* events, const StepBounds& bounds,
+                  const BodyTable* bodies);
+  /// crossSection() when the sub-cell holds a member of a rigid body.
+  double bodyCrossSection(std::size_t a, std::size_t b) const;
+  /// Largest s of maxCrossSection() over the sub-cell's parcels, m.
+  double majorantDiameter() const;
+  /// Mass the rule sees for parcel k: its body's M_1, or one real particle's.
+  double entityMass(std::size_t k) const;
+  /// Writes the rule's velocity for k: to k alone, or the change to every member of its body.
+  void setVelocity(std::size_t k, const Eigen::Vector3d& before, const Eigen::Vector3d& after);
   double* m_u;
   double* m_v;
   double* m_w;
@@ -94,6 +109,10 @@ class SubcellCollider {
   const double* m_rho;
   const double* m_weight;
   const std::uint64_t* m_id;
+  /// Body of each parcel (BodyTable::bodyOf), or nullptr when no parcel here is in a body.
+  const std::uint32_t* m_body = nullptr;
+  const BodyTable* m_bodies = nullptr;
+  std::size_t m_begin;                    ///< first parcel (members are listed by sorted index)
   std::vector<CollisionEvent>* m_events;  ///< the gas cell's event log, or nullptr when off
   std::size_t m_count;
   double m_kernel_per_weight;

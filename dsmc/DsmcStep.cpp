@@ -50,6 +50,7 @@ DsmcStep::DsmcStep(DsmcStepSetup setup)
 void DsmcStep::track(agglomeration::AgglomerateTracker* tracker,
                           const agglomeration::TrackingParams& params) {
   m_tracker = tracker;
+  m_tracking = params;
   if (tracker) m_parcels.keepTags();  // each parcel's tracker slot (breakStretchedBonds)
   m_collisions.logEvents(tracker != nullptr);
   const core::Grid& g = m_setup.grid;
@@ -88,6 +89,21 @@ void DsmcStep::breakStretchedBonds() {
   m_tracker->breakBondsLongerThan(id, position, distance2, m_break_distance, m_parcels.tags());
 }
 
+void DsmcStep::recordEvent(const CollisionEvent& e) {
+  const auto a = static_cast<agglomeration::ParcelId>(e.a), b = static_cast<agglomeration::ParcelId>(e.b);
+  if (e.agglomerated || !m_bodies) {
+    m_tracker->recordCollision(
+        a, b, e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
+    return;
+  }
+  // A rigid body rebounds whole, keeping its bonds; a parcel outside the step's bodies is
+  // released as recordCollision() releases it (a rebound gives it a velocity of its own).
+  m_tracker->addParcel(a);
+  m_tracker->addParcel(b);
+  if (!m_rigid.inBody(e.a)) m_tracker->release(a);
+  if (!m_rigid.inBody(e.b)) m_tracker->release(b);
+}
+
 void DsmcStep::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
 
 void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
@@ -97,15 +113,12 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   const particles::Binning binning = m_collisions.binning();
   m_parcels.sortByBin(binning);
   lap(m_times.sort);
-  m_collisions.collide(m_parcels, dt, m_setup.seed, m_step);
+  if (m_bodies) m_rigid.build(m_parcels, *m_tracker, m_tracking);
+  m_collisions.collide(m_parcels, dt, m_setup.seed, m_step, m_bodies ? &m_rigid : nullptr);
   lap(m_times.collide);
   if (m_tracker) {
     for (const auto& cell : m_collisions.events()) {
-      for (const auto& e : cell) {
-        m_tracker->recordCollision(
-            static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
-            e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
-      }
+      for (const auto& e : cell) recordEvent(e);
     }
   }
   lap(m_times.bonds);

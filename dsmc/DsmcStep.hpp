@@ -23,6 +23,7 @@
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
 #include "particles/AgglomerateMotion.hpp"
+#include "dsmc/BodyTable.hpp"
 #include "dsmc/CohesiveForce.hpp"
 #include "dsmc/CollisionOperator.hpp"
 #include "particles/Parcels.hpp"
@@ -66,7 +67,8 @@ class DsmcStep {
   /// Events are applied serially in cell order after each DSMC step, so the bond graph does
   /// not depend on the thread count. `tracker` must outlive the phase. With `params`, bonds
   /// also break when stretched (breakStretchedBonds, once per gas step) and, if params.move_as_one_body,
-  /// agglomerates move as one body (AgglomerateMotion.hpp; explicit coupling only).
+  /// agglomerates move as one body (AgglomerateMotion.hpp; explicit coupling only) and collide as
+  /// one (BodyTable.hpp): a rebound then releases no member of a body.
   void track(agglomeration::AgglomerateTracker* tracker, const agglomeration::TrackingParams& params = {});
 
   /// Places `particles.initial` (call once before the first step).
@@ -147,11 +149,15 @@ class DsmcStep {
   agglomeration::AgglomerateTracker* m_tracker = nullptr;
   double m_break_distance = 0.0;                ///< stretched-bond length, m (0: never)
   std::unique_ptr<particles::AgglomerateMotion> m_bodies;  ///< move_as_one_body
+  agglomeration::TrackingParams m_tracking;     ///< what track() was given
+  BodyTable m_rigid;                            ///< bodies colliding as one this step (move_as_one_body)
   std::uint64_t m_break_checks = 0;             ///< breakStretchedBonds passes so far (paces the tracker's reorder)
   StageTimes m_times;
 
   /// Breaks the tracked bonds longer than m_break_distance (minimum image across periodic sides).
   void breakStretchedBonds();
+  /// Applies one collision event to the tracker.
+  void recordEvent(const CollisionEvent& e);
 };
 
 }  // namespace riser::dsmc

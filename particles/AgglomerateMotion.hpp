@@ -16,8 +16,9 @@
 /// Each replica is one compact body, so the members of a body share one position, the
 /// centre of mass: the first step after a bond moves the members there (by at most a
 /// sub-cell diagonal, since DSMC bonds only parcels of one sub-cell), and from then on they
-/// translate together. With N co-located members a body offers DSMC a cross-section N pi d^2,
-/// close to its own pi d_eff^2 = pi d^2 (N/k_f)^{2/D_f} for D_f near 2.
+/// translate together. Sharing a sub-cell and a velocity is what lets DSMC collide the body
+/// as one (dsmc/BodyTable.hpp): with its mass, every member taking the same velocity change,
+/// and the cross-section of d_eff shared among the member pairs.
 ///
 /// Usage per particle step: begin() after the collisions (bonds made this step count),
 /// then the individual ParticleMotion::advance(), then finish(), which replaces each member's

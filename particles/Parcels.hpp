@@ -167,6 +167,8 @@ class Parcels {
   std::size_t cellCount(std::size_t c) const { return m_bin_start[(c + 1) * m_subcells] - cellStart(c); }
   /// Gas cell of parcel k (valid while sorted).
   std::size_t cellOf(std::size_t k) const { return m_bin[k] / m_subcells; }
+  /// Bin (DSMC sub-cell) of parcel k (valid while sorted).
+  std::size_t binOf(std::size_t k) const { return m_bin[k]; }
   /// Cells [first, last) of part `part` of `parts` contiguous ranges holding nearly equal
   /// numbers of parcels (sorted parcels; part = thread). Per-cell loops use this split
   /// rather than a dynamic schedule, so that a thread works on the same parcels in every

@@ -47,6 +47,28 @@ TEST(EnergyCriterion, CriticalVelocityFromSquareForceAndReducedMass) {
   EXPECT_NEAR(rule.criticalVelocity(mu), vcrit, 1e-12 * vcrit);
 }
 
+TEST(EnergyCriterion, RigidBodyUsesTheBodiesReducedMass) {
+  // A rigid body of 5 primaries hitting one primary: Eq. (2) with m = 5m/6, the reduced mass of
+  // the two colliding bodies (W stays that of the primaries in contact).
+  EnergyCriterionParams p;
+  p.cohesive_energy = 1e-17;
+  p.restitution = 0.7;
+  const EnergyCriterion rule(p);
+  const double m = 8e-16, vc = rule.criticalVelocity(5.0 * m / 6.0);
+  EXPECT_NEAR(vc, std::sqrt(2.0 * 1e-17 * (1.0 - 0.49) / (5.0 * m / 6.0 * 0.49)), 1e-12 * vc);
+  for (const double f : {0.999, 1.001}) {
+    CollisionPair pair;
+    pair.m_i = 5.0 * m;
+    pair.m_j = m;
+    pair.d_i = pair.d_j = 1e-6;
+    pair.contact_reduced_mass = 0.5 * m;
+    pair.normal = {0, 1, 0};
+    pair.v_i = {0, f * vc, 0};
+    pair.v_j = {0, 0, 0};
+    EXPECT_EQ(rule.collide(pair), f < 1.0 ? Outcome::Agglomerate : Outcome::Rebound) << f;
+  }
+}
+
 TEST(EnergyCriterion, ThresholdAndCohesiveReboundSpeed) {
   // Below v_crit the pair sticks; above, it separates with v_f = e sqrt(g^2 - v_crit^2), the
   // speed left after KE_f = e^2 (KE_i + W) - W (seed 004, before Eq. 2).

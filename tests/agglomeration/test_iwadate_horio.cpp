@@ -120,3 +120,27 @@ TEST(IwadateHorio, ReadsCohesionSectionAndUsesPairDiameter) {
   EXPECT_EQ(p.sticking, Sticking::Normal);
   EXPECT_NEAR(iwadateHorioCriticalVelocity(p, 1e-6), 0.521, 0.0005);
 }
+
+TEST(IwadateHorio, RigidBodyScalesTheCriticalVelocityToTheBodiesReducedMass) {
+  // Eq. (14) is an energy balance at the contact of two primaries, so v_cr^2 mu is fixed: a body
+  // of 5 primaries hitting one primary (mu = 5m/6 instead of m/2) sticks below
+  // v_cr sqrt(3/5) (dsmc collides rigid bodies with contact_reduced_mass set). Without it the
+  // pair's own v_cr applies unchanged.
+  const IwadateHorio rule(table1(0.6));
+  const double m = 8.4e-16, d = 1e-6, v_cr = rule.criticalVelocity(d);
+  CollisionPair p;
+  p.m_i = 5.0 * m;
+  p.m_j = m;
+  p.d_i = p.d_j = d;
+  EXPECT_EQ(rule.criticalVelocity(d, p), v_cr);
+  p.contact_reduced_mass = 0.5 * m;
+  const double v_body = rule.criticalVelocity(d, p);
+  EXPECT_NEAR(v_body, v_cr * std::sqrt(0.6), 1e-15 * v_cr);
+  p.normal = {1.0, 0.0, 0.0};
+  for (const double f : {0.999, 1.001}) {
+    CollisionPair q = p;
+    q.v_i = {f * v_body, 0.0, 0.0};
+    q.v_j = {0.0, 0.0, 0.0};
+    EXPECT_EQ(rule.collide(q), f < 1.0 ? Outcome::Agglomerate : Outcome::Rebound) << f;
+  }
+}
