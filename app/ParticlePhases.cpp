@@ -7,18 +7,44 @@
 #include "dsmc/CollisionSchemes.hpp"
 #include "dsmc/DsmcPhase.hpp"
 #include "dsmc/NoCollisions.hpp"
+#include "particles/ParticleBoundaries.hpp"
 
 namespace riser::app {
 namespace {
+
+/// Refuses layers of sub-cells through a slab of one layer (all its centres share one z), and
+/// what the DSMC path does not yet do across a deeper slab: the cohesive force, bodies and
+/// the bond length are measured in the x-y plane (issue #19).
+void requirePlanarModelsInDeepSlabs(const core::Node& root, const Case& c) {
+  if (particles::oneLayer(c.grid, c.particles.diameter)) {
+    if (c.collision.subcells_z > 1)
+      root.child("collision").fail("subcells", "a slab of one layer (geometry.depth <= particles.diameter) has one "
+                                               "sub-cell through its depth: give [sx, sy] or sz = 1");
+    return;
+  }
+  const std::string why = " works in the x-y plane only; a slab deeper than one particle diameter (geometry.depth) "
+                          "would get it wrong";
+  if (c.particles.cohesive_force)
+    root.child("particles").fail("cohesive_force", "the cohesive force F_v" + why + ": set it to false");
+  // Read here as Case reads it after the path (reading a key twice records it once).
+  const auto params = agglomeration::TrackingParams::fromYaml(root.child("agglomeration"));
+  const core::Node tracking = root.child("agglomeration").child("tracking");
+  if (params.enabled && params.move_as_one_body)
+    tracking.fail("move_as_one_body", "moving agglomerates as one body" + why + ": set it to false");
+  if (params.enabled && params.break_separation > 0.0)
+    tracking.fail("break_separation", "the bond length" + why + ": set it to 0 (bonds never break)");
+}
 
 /// DSMC parcels with the scheme read from `collision:` (`none`: parcels never collide).
 class DsmcPath final : public ParticlePath {
  public:
   explicit DsmcPath(std::unique_ptr<dsmc::CollisionScheme> scheme) : m_scheme(std::move(scheme)) {}
-  static std::unique_ptr<ParticlePath> collide(const core::Node& root, Case&) {
+  static std::unique_ptr<ParticlePath> collide(const core::Node& root, Case& c) {
+    requirePlanarModelsInDeepSlabs(root, c);
     return std::make_unique<DsmcPath>(dsmc::makeCollisionScheme(root.child("collision")));
   }
-  static std::unique_ptr<ParticlePath> passThrough(const core::Node& root, Case&) {
+  static std::unique_ptr<ParticlePath> passThrough(const core::Node& root, Case& c) {
+    requirePlanarModelsInDeepSlabs(root, c);
     return std::make_unique<DsmcPath>(dsmc::NoCollisions::make(root.child("collision")));
   }
 

@@ -29,7 +29,7 @@ std::vector<double> snapshotTimes(long first, long last, long every, double dt) 
 
 /// The columns of a parcel snapshot (docs/output-format.md), as writeParcels() fills them.
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
-    {"x", "m"},   {"y", "m"},           {"u", "m/s"},
+    {"x", "m"},   {"y", "m"},           {"z", "m"},        {"u", "m/s"},
     {"v", "m/s"}, {"w", "m/s"},         {"diameter", "m"},
     {"id", "1"},  {"agglomerate", "1"}, {"size_distribution", "1"}};
 
@@ -213,6 +213,7 @@ void Simulation::writeParcels(core::RunOutput& out) const {
   const agglomeration::AgglomerateStatistics stats = agglomerateStatistics(labels);
   out.appendParcels(m_time, {{"x", "m", parcels.x()},
                              {"y", "m", parcels.y()},
+                             {"z", "m", parcels.z()},
                              {"u", "m/s", parcels.u()},
                              {"v", "m/s", parcels.v()},
                              {"w", "m/s", parcels.w()},

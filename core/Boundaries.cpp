@@ -35,6 +35,13 @@ Boundaries Boundaries::fromYaml(const Node& node) {
   b.right = readSide(node.child("right"), "wall", true);
   b.bottom = readSide(node.child("bottom"), "inlet", false);
   b.top = readSide(node.child("top"), "outlet", false);
+  // The gas is depth-averaged: only the particles meet the front and back faces.
+  b.front_back.kind = node.child("front_back").choice("type", {"wall", "periodic"}, "wall",
+                                                      "the faces z = 0 and z = depth, for particles only (the gas "
+                                                      "is depth-averaged): walls (wall restitution) or periodic") ==
+                              "periodic"
+                          ? BoundaryKind::Periodic
+                          : BoundaryKind::Wall;
   if ((b.left.kind == BoundaryKind::Periodic) != (b.right.kind == BoundaryKind::Periodic)) {
     node.child(b.left.kind == BoundaryKind::Periodic ? "left" : "right")
         .fail("type", "periodic sides come in pairs: set both left and right to periodic");
@@ -50,7 +57,7 @@ Boundaries Boundaries::fromYaml(const Node& node) {
 
 Boundaries Boundaries::periodicBox() {
   Boundaries b;
-  b.left.kind = b.right.kind = b.bottom.kind = b.top.kind = BoundaryKind::Periodic;
+  b.left.kind = b.right.kind = b.bottom.kind = b.top.kind = b.front_back.kind = BoundaryKind::Periodic;
   return b;
 }
 

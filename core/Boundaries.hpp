@@ -7,8 +7,10 @@
 ///     right:  {type: wall}
 ///     bottom: {type: inlet, gas_velocity: 0.46 m/s} # superficial velocity
 ///     top:    {type: outlet, pressure: 0 Pa}
+///     front_back: {type: wall}                     # wall | periodic: the faces z = 0, depth
 /// A wall may move tangentially (`velocity`, the lid of a cavity). Periodic sides come in
-/// pairs (left with right, bottom with top).
+/// pairs (left with right, bottom with top). The front and back faces of the slab are one
+/// pair and act on particles only: the gas is depth-averaged and has no z.
 
 #include "core/Config.hpp"
 
@@ -26,13 +28,15 @@ struct Boundary {
 
 struct Boundaries {
   Boundary left, right, bottom, top;
+  Boundary front_back;  ///< the faces z = 0 and z = depth (particles only): wall or periodic
 
   bool periodicX() const { return left.kind == BoundaryKind::Periodic; }
   bool periodicY() const { return bottom.kind == BoundaryKind::Periodic; }
+  bool periodicZ() const { return front_back.kind == BoundaryKind::Periodic; }
 
   /// Reads `boundaries:`; defaults are the riser of seed 000 (walls, bottom inlet, top outlet).
   static Boundaries fromYaml(const Node& node);
-  /// All four sides periodic: the verification boxes.
+  /// All six sides periodic: the verification boxes.
   static Boundaries periodicBox();
 };
 

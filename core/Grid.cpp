@@ -28,7 +28,8 @@ Grid Grid::fromYaml(const Node& geometry, double default_depth) {
   const long nx = geometry.integer("nx", Range::closed(3, 100000), "cells across the width");
   const long ny = geometry.integer("ny", Range::closed(3, 100000), "cells along the height");
   const double depth = geometry.quantity("depth", "m", default_depth, Range::positive(),
-                                         "out-of-plane depth of the pseudo-3D slab (default: one particle diameter, seed 000 sec. 2.2)");
+                                         "slab depth across z (default: one particle diameter, seed 000's pseudo-3D monolayer, sec. 2.2; "
+                                         "deeper slabs hold particles in 3D)");
   return uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <omp.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "core/Constants.hpp"
 #include "core/Hdf5.hpp"
 #include "core/UnionFind.hpp"
+#include "particles/ParticleBoundaries.hpp"
 
 namespace riser::dem {
 
@@ -68,6 +70,12 @@ DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)) {
     throw std::invalid_argument("DemStep: periodic sides must come in pairs");
   m_counters.resize(m_setup.grid.cells());
   chooseTimeStep();
+  // Contacts, cell lists and walls are in the plane: a deeper slab holds one layer of
+  // centres on its mid-plane (a 2D disk gas, docs/dem.md), with the slab's volume for porosity.
+  if (!particles::oneLayer(m_setup.grid, m_setup.reference_diameter))
+    spdlog::warn("DEM: every centre lies on the mid-plane of the {:g} m deep slab (one layer of {:g} m "
+                 "spheres, a 2D disk gas; 3D DEM is not built yet)",
+                 m_setup.grid.depth, m_setup.reference_diameter);
 }
 
 void DemStep::chooseTimeStep() {
@@ -103,7 +111,8 @@ void DemStep::chooseTimeStep() {
 
 std::size_t DemStep::add(const DemParticle& particle) {
   particles::ParcelState s = particle.state;
-  s.weight = 1.0;  // DEM particles are resolved
+  s.weight = 1.0;                       // DEM particles are resolved
+  s.z = 0.5 * m_setup.grid.depth;       // one layer on the mid-plane at any depth (DemStep())
   const std::size_t k = m_parcels.add(s);
   m_ox.push_back(particle.omega_x);
   m_oy.push_back(particle.omega_y);
@@ -576,7 +585,7 @@ void DemStep::save(hid_t group) const {
 
 void DemStep::restore(hid_t group) {
   namespace h5 = core::h5;
-  m_parcels.restore(h5::openGroup(group, "parcels").id());
+  m_parcels.restore(h5::openGroup(group, "parcels").id(), 0.5 * m_setup.grid.depth);
   const h5::Handle side = h5::openGroup(group, "particle_state");
   for (const auto& [name, field] : sideFields(*this)) *field = h5::readArray(side.id(), name).data;
   m_max_diameter = 0.0;

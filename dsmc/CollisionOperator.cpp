@@ -19,13 +19,15 @@ namespace riser::dsmc {
 
 CollisionParams CollisionParams::fromYaml(const core::Node& node) {
   CollisionParams p;
-  const auto sub =
-      node.numbers("subcells", {2.0, 2.0}, core::Range::closed(1, 64),
-                   "DSMC sub-cells per gas cell [across, along]; partners are sampled within a sub-cell");
-  if (sub.size() != 2 || sub[0] != std::floor(sub[0]) || sub[1] != std::floor(sub[1]))
-    node.fail("subcells", "expected two integers [sx, sy]");
+  const auto sub = node.numbers("subcells", {2.0, 2.0}, core::Range::closed(1, 64),
+                                "DSMC sub-cells per gas cell [across, along] or [across, along, through the "
+                                "depth]; partners are sampled within a sub-cell");
+  const bool integers = std::ranges::all_of(sub, [](double s) { return s == std::floor(s); });
+  if ((sub.size() != 2 && sub.size() != 3) || !integers)
+    node.fail("subcells", "expected two or three integers [sx, sy] or [sx, sy, sz]");
   p.subcells_x = static_cast<int>(sub[0]);
   p.subcells_y = static_cast<int>(sub[1]);
+  p.subcells_z = sub.size() == 3 ? static_cast<int>(sub[2]) : 1;  // [sx, sy]: one layer
   p.enskog =
       node.flag("enskog", false, "multiply the collision rate by the Carnahan-Starling g0 of the gas cell");
   p.warn_probability = node.number("warn_probability", 0.1, core::Range::positive(),

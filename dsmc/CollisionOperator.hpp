@@ -29,11 +29,12 @@ namespace riser::dsmc {
 struct CollisionParams {
   int subcells_x = 2;              ///< sub-cells across a gas cell
   int subcells_y = 2;              ///< sub-cells along a gas cell
+  int subcells_z = 1;              ///< sub-cells through the slab depth (1 in a slab of one layer)
   bool enskog = false;             ///< Carnahan-Starling g0 in the collision rate
   double warn_probability = 0.1;   ///< warn when a scheme's per-parcel load exceeds this
   double warn_candidates = 0.5;    ///< ... or the NTC candidates per parcel exceed this
 
-  /// Reads subcells: [sx, sy], enskog, warn_probability, warn_candidates.
+  /// Reads subcells: [sx, sy] or [sx, sy, sz], enskog, warn_probability, warn_candidates.
   static CollisionParams fromYaml(const core::Node& collision_section);
 };
 
@@ -68,7 +69,9 @@ class CollisionOperator {
                     const agglomeration::CollisionRule& rule);
 
   /// The binning the parcels must be sorted with before collide().
-  particles::Binning binning() const { return {m_grid, m_params.subcells_x, m_params.subcells_y}; }
+  particles::Binning binning() const {
+    return {m_grid, m_params.subcells_x, m_params.subcells_y, m_params.subcells_z};
+  }
   /// One DSMC step of length dt over all sub-cells. `parcels` must be sorted with
   /// binning(). `step` is the global particle-step index (part of the random key).
   void collide(particles::Parcels& parcels, double dt, std::uint64_t seed, std::uint64_t step);

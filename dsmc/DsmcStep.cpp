@@ -37,8 +37,14 @@ DsmcStepSetup DsmcStepSetup::fromYaml(const core::Node& root, const core::Grid& 
 DsmcStep::DsmcStep(DsmcStepSetup setup)
     : m_setup(std::move(setup)),
       m_collisions(m_setup.grid, m_setup.collision, std::move(m_setup.scheme), *m_setup.rule),
-      m_motion(std::move(m_setup.drag), m_setup.gravity),
+      m_motion(std::move(m_setup.drag), m_setup.gravity,
+               particles::oneLayer(m_setup.grid, m_setup.particles.diameter) ? particles::DepthMotion::Pinned
+                                                                              : particles::DepthMotion::Free),
       m_boundaries(m_setup.grid, m_setup.sides, m_setup.particles) {
+  // A slab of one layer keeps every centre on its mid-plane: layers across it would leave
+  // all parcels in one of them and count its volume a fraction of the cell's.
+  if (m_setup.collision.subcells_z > 1 && particles::oneLayer(m_setup.grid, m_setup.particles.diameter))
+    throw std::invalid_argument("DsmcStep: collision.subcells through the depth need a slab deeper than one particle");
   if (m_setup.particles.cohesive_force) {
     if (m_setup.cohesion == nullptr)
       throw std::invalid_argument("DsmcStep: particles.cohesive_force needs a cohesion force law");
@@ -180,7 +186,7 @@ void DsmcStep::save(hid_t group) const {
 }
 
 void DsmcStep::restore(hid_t group) {
-  m_parcels.restore(core::h5::openGroup(group, "parcels").id());
+  m_parcels.restore(core::h5::openGroup(group, "parcels").id(), 0.5 * m_setup.grid.depth);
   // The inlet adds parcels of the configured weight: a different weight in the checkpoint
   // would mix weights, which the collisions cannot conserve momentum with.
   const double w = m_setup.particles.real_per_parcel;

@@ -72,6 +72,7 @@ void PeriodicBox::place(std::uint64_t seed) {
     particles::ParcelState p;
     p.x = rng.uniform(0.0, grid.width);
     p.y = rng.uniform(0.0, grid.height);
+    p.z = 0.5 * grid.depth;  // the box is one particle deep
     p.diameter = pp.diameter;
     p.density = pp.density;
     p.weight = pp.real_per_parcel;
@@ -98,16 +99,16 @@ void PeriodicBox::drawVelocities(std::uint64_t replica) {
   // would leak into the thermal motion as parcels mix; docs/dsmc.md, Haff's law).
   const particles::Binning binning = m_phase->collisions().binning();
   std::vector<double> n(binning.bins(), 0.0), su(n), sv(n), sw(n);
-  const auto x = parcels.x(), y = parcels.y();
+  const auto x = parcels.x(), y = parcels.y(), z = parcels.z();
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    const auto b = binning.binOf(x[k], y[k]);
+    const auto b = binning.binOf(x[k], y[k], z[k]);
     n[b] += 1.0;
     su[b] += u[k];
     sv[b] += v[k];
     sw[b] += w[k];
   }
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    const auto b = binning.binOf(x[k], y[k]);
+    const auto b = binning.binOf(x[k], y[k], z[k]);
     u[k] -= su[b] / n[b];
     v[k] -= sv[b] / n[b];
     w[k] -= sw[b] / n[b];
@@ -136,7 +137,7 @@ double PeriodicBox::collisionCellTemperature() const {
   const auto& p = m_phase->parcels();
   m_locate.bind(m_phase->collisions().binning());
   m_moments.assign(m_phase->collisions().binning().bins(), BinMoments{0.0, 0.0, 0.0, 0.0, 0.0});
-  const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  const auto x = p.x(), y = p.y(), z = p.z(), u = p.u(), v = p.v(), w = p.w();
   // Parcels are nearly in bin order (sorted at the start of the last step), so the sums run
   // in registers over each run of one bin and are added to the bin when the run ends; adding
   // straight into the bin would chain every parcel's adds through memory.
@@ -152,7 +153,7 @@ double PeriodicBox::collisionCellTemperature() const {
     run = {0.0, 0.0, 0.0, 0.0, 0.0};
   };
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const std::uint32_t b = m_locate(x[k], y[k]);
+    const std::uint32_t b = m_locate(x[k], y[k], z[k]);
     if (b != run_bin) {
       flush();
       run_bin = b;
@@ -176,10 +177,10 @@ double PeriodicBox::collisionCellTemperature() const {
 double PeriodicBox::collisionCellSonineA2() const {
   collisionCellTemperature();  // fills m_moments with each bin's sums
   const auto& p = m_phase->parcels();
-  const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  const auto x = p.x(), y = p.y(), z = p.z(), u = p.u(), v = p.v(), w = p.w();
   double m2 = 0.0, m4 = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const BinMoments& m = m_moments[m_locate(x[k], y[k])];
+    const BinMoments& m = m_moments[m_locate(x[k], y[k], z[k])];
     const double cu = u[k] - m.su / m.n, cv = v[k] - m.sv / m.n, cw = w[k] - m.sw / m.n;
     const double c2 = cu * cu + cv * cv + cw * cw;
     m2 += c2;

@@ -46,7 +46,7 @@ std::vector<double> subcellTemperature(const Parcels& parcels, const Binning& bi
   std::vector<double> n(bins, 0.0), sum(3 * bins, 0.0), sum2(3 * bins, 0.0);
   const std::span<const double> vel[3] = {parcels.u(), parcels.v(), parcels.w()};
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    const std::size_t b = binning.binOf(parcels.x()[k], parcels.y()[k]);
+    const std::size_t b = binning.binOf(parcels.x()[k], parcels.y()[k], parcels.z()[k]);
     n[b] += 1.0;
     for (int d = 0; d < 3; ++d) {
       sum[3 * b + d] += vel[d][k];

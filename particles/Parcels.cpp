@@ -13,14 +13,19 @@ namespace riser::particles {
 
 void BinLocator::bind(const Binning& binning) {
   const core::Grid& grid = *binning.grid;
-  const int sx = binning.sx, sy = binning.sy;
+  const int sx = binning.sx, sy = binning.sy, sz = binning.sz;
   const auto per_cell = static_cast<std::uint32_t>(binning.subcellsPerCell());
   m_cols = grid.nx * sx;
   m_rows = grid.ny * sy;
+  m_layers = sz;
   m_per_x = sx / grid.dx;
   m_per_y = sy / grid.dy;
+  m_per_z = sz / grid.depth;
   m_tx.resize(static_cast<std::size_t>(m_cols));
   m_ty.resize(static_cast<std::size_t>(m_rows));
+  m_tz.resize(static_cast<std::size_t>(m_layers));
+  for (int sk = 0; sk < m_layers; ++sk)
+    m_tz[static_cast<std::size_t>(sk)] = static_cast<std::uint32_t>(sx * sy * sk);
   for (int gi = 0; gi < m_cols; ++gi)
     m_tx[static_cast<std::size_t>(gi)] =
         static_cast<std::uint32_t>(gi / sx) * per_cell + static_cast<std::uint32_t>(gi % sx);
@@ -31,17 +36,25 @@ void BinLocator::bind(const Binning& binning) {
 }
 
 RISER_SIMD_CLONES_WIDE void BinLocator::locate(const double* __restrict x, const double* __restrict y,
-                                               std::size_t n, std::uint32_t* __restrict bins) const {
-  const double per_x = m_per_x, per_y = m_per_y;
-  const int last_col = m_cols - 1, last_row = m_rows - 1;
+                                               const double* __restrict z, std::size_t n,
+                                               std::uint32_t* __restrict bins) const {
+  const double per_x = m_per_x, per_y = m_per_y, per_z = m_per_z;
+  const int last_col = m_cols - 1, last_row = m_rows - 1, last_layer = m_layers - 1;
   const std::uint32_t* __restrict tx = m_tx.data();
   const std::uint32_t* __restrict ty = m_ty.data();
+  const std::uint32_t* __restrict tz = m_tz.data();
+  if (m_layers == 1) {  // one layer: z is not read (the planar loop, unchanged)
 #pragma omp simd
-  for (std::size_t k = 0; k < n; ++k) bins[k] = lookup(x[k], y[k], per_x, per_y, last_col, last_row, tx, ty);
+    for (std::size_t k = 0; k < n; ++k) bins[k] = lookup(x[k], y[k], per_x, per_y, last_col, last_row, tx, ty);
+    return;
+  }
+#pragma omp simd
+  for (std::size_t k = 0; k < n; ++k)
+    bins[k] = lookup(x[k], y[k], per_x, per_y, last_col, last_row, tx, ty) + layer(z[k], per_z, last_layer, tz);
 }
 
 void Parcels::reserve(std::size_t n) {
-  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->reserve(n);
+  for (auto* f : {&m_x, &m_y, &m_z, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->reserve(n);
   m_id.reserve(n);
   m_bin.reserve(n);
   m_perm.reserve(n);
@@ -66,6 +79,7 @@ std::size_t Parcels::add(const ParcelState& p) {
   m_uniform = m_uniform_weight && (m_x.empty() || (m_uniform && p.diameter == m_diameter[0] && p.density == m_density[0]));
   m_x.push_back(p.x);
   m_y.push_back(p.y);
+  m_z.push_back(p.z);
   m_u.push_back(p.u);
   m_v.push_back(p.v);
   m_w.push_back(p.w);
@@ -97,7 +111,7 @@ std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags,
       std::ranges::find_if(flags, [](std::uint8_t f) { return f != 0; }) - flags.begin());
   if (first == size()) return 0;
   const std::size_t before = size();
-  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight})
+  for (auto* f : {&m_x, &m_y, &m_z, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight})
     keepUnflagged(*f, flags, first);
   for (std::vector<double>* f : side_fields) keepUnflagged(*f, flags, first);
   keepUnflagged(m_id, flags, first);
@@ -109,7 +123,7 @@ std::size_t Parcels::removeFlagged(std::span<const std::uint8_t> flags,
 }
 
 void Parcels::clear() {
-  for (auto* f : {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->clear();
+  for (auto* f : {&m_x, &m_y, &m_z, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight}) f->clear();
   m_id.clear();
   m_bin.clear();
   m_tag.clear();
@@ -152,7 +166,7 @@ void Parcels::sortByBin(const Binning& binning) {
   m_locate.bind(binning);
   const BinLocator& binOf = m_locate;
 
-  // Pass 1 (reads x, y; writes bin and per-thread histograms over contiguous chunks, and
+  // Pass 1 (reads x, y and, with layers, z; writes bin and per-thread histograms over contiguous chunks, and
   // whether the chunk's bins are already non-decreasing).
 #pragma omp parallel num_threads(n_threads)
   {
@@ -160,7 +174,7 @@ void Parcels::sortByBin(const Binning& binning) {
     const std::size_t lo = n * t / n_threads, hi = n * (t + 1) / n_threads;
     std::size_t* count = m_thread_offsets.data() + static_cast<std::size_t>(t) * n_bins;
     std::fill(count, count + n_bins, std::size_t{0});
-    binOf.locate(m_x.data() + lo, m_y.data() + lo, hi - lo, m_bin.data() + lo);
+    binOf.locate(m_x.data() + lo, m_y.data() + lo, m_z.data() + lo, hi - lo, m_bin.data() + lo);
     // Counts each run of equal bins in a register (parcels are mostly still in the order of
     // the last sort): incrementing count[b] per parcel would chain through memory.
     std::uint32_t previous = 0;
@@ -208,7 +222,7 @@ void Parcels::sortByBin(const Binning& binning) {
   m_bin_scratch.resize(n);
   if (m_tagged) m_tag_scratch.resize(n);
     // Pass 2: scatter indices (reads bin; writes perm), then every field gathered in the same
-    // parallel region (one fork instead of eleven), two double buffers so that two fields
+    // parallel region (one fork instead of twelve), two double buffers so that two fields
     // are in flight between barriers.
 #pragma omp parallel num_threads(n_threads)
   {
@@ -221,8 +235,8 @@ void Parcels::sortByBin(const Binning& binning) {
     gather(m_bin, m_bin_scratch);
     if (m_tagged) gather(m_tag, m_tag_scratch);
     // A monodisperse phase's diameter, density and weight are the same in every slot.
-    std::vector<double>* fields[] = {&m_x, &m_y, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight};
-    const std::size_t n_fields = m_uniform ? 5 : 8;
+    std::vector<double>* fields[] = {&m_x, &m_y, &m_z, &m_u, &m_v, &m_w, &m_diameter, &m_density, &m_weight};
+    const std::size_t n_fields = m_uniform ? 6 : 9;
     for (std::size_t f = 0; f < n_fields; f += 2) {
       const bool pair = f + 1 < n_fields;
       gather(*fields[f], m_scratch);
@@ -241,7 +255,7 @@ void Parcels::sortByBin(const Binning& binning) {
 }
 
 void Parcels::save(hid_t group) const {
-  for (const auto& [name, values, units] : {std::tuple{"x", x(), "m"}, {"y", y(), "m"}, {"u", u(), "m/s"},
+  for (const auto& [name, values, units] : {std::tuple{"x", x(), "m"}, {"y", y(), "m"}, {"z", z(), "m"}, {"u", u(), "m/s"},
                                             {"v", v(), "m/s"}, {"w", w(), "m/s"}, {"diameter", diameter(), "m"},
                                             {"density", density(), "kg/m^3"}, {"weight", weight(), "1"}}) {
     core::h5::writeArray(group, name, values, {values.size()}, units);
@@ -250,14 +264,17 @@ void Parcels::save(hid_t group) const {
   core::h5::setCount(group, "next_id", m_next_id);
 }
 
-void Parcels::restore(hid_t group) {
+void Parcels::restore(hid_t group, double plane_z) {
   clear();
   const auto read = [&](const char* name) { return core::h5::readArray(group, name).data; };
   const auto x = read("x"), y = read("y"), u = read("u"), v = read("v"), w = read("w");
   const auto d = read("diameter"), rho = read("density"), weight = read("weight");
+  // Checkpoints of the planar code have no z: every parcel sat on the mid-plane.
+  const auto z = core::h5::exists(group, "z") ? read("z") : std::vector<double>(x.size(), plane_z);
   const auto ids = core::h5::readCounts(group, "id");
   reserve(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) addWithId({x[k], y[k], u[k], v[k], w[k], d[k], rho[k], weight[k]}, ids[k]);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    addWithId({x[k], y[k], u[k], v[k], w[k], d[k], rho[k], weight[k], z[k]}, ids[k]);
   setNextId(core::h5::countAttribute(group, "next_id"));
 }
 }  // namespace riser::particles

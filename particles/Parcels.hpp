@@ -7,10 +7,12 @@
 /// [cellStart(c), cellStart(c) + cellCount(c)). Sorting is a stable counting sort that
 /// allocates nothing once the scratch buffers have grown to the largest population.
 ///
-/// Velocities have three components: u (x, lateral), v (y, vertical) and w (out of plane).
-/// w feels no gas velocity and no body force, but it takes part in collisions, so that
-/// collisions are true 3D hard-sphere events as kinetic theory (seed 000 Eq. 19) assumes
-/// (pseudo-3D choice, docs/dsmc.md).
+/// Positions have three components: x (lateral), y (vertical) and z (across the slab depth,
+/// 0 .. grid.depth), and so do velocities: u, v and w. The gas is 2D and depth-averaged: w
+/// feels no gas velocity and no body force, only the drag that relaxes it to 0. In a slab
+/// of one layer (depth <= d, seed 000's pseudo-3D monolayer) every z is the mid-plane and
+/// never moves, but w still takes part in collisions, so that they are true 3D hard-sphere
+/// events as kinetic theory (seed 000 Eq. 19) assumes (docs/dsmc.md, "Slab depth").
 
 #include <algorithm>
 #include <cstddef>
@@ -27,42 +29,47 @@
 
 namespace riser::particles {
 
-/// How gas cells are split into DSMC sub-cells: bin = cell * (sx * sy) + si + sx * sj.
+/// How gas cells are split into DSMC sub-cells:
+/// bin = cell * (sx * sy * sz) + si + sx * sj + sx * sy * sk, sk the layer across the depth.
 struct Binning {
   const core::Grid* grid = nullptr;
   int sx = 1;  ///< sub-cells across a gas cell
   int sy = 1;  ///< sub-cells along a gas cell
+  int sz = 1;  ///< sub-cells across the slab depth (1: z plays no part in the bin)
 
-  int subcellsPerCell() const { return sx * sy; }
+  int subcellsPerCell() const { return sx * sy * sz; }
   std::size_t bins() const { return grid->cells() * static_cast<std::size_t>(subcellsPerCell()); }
   /// Bin of a position inside the domain (clamped to the last cell/sub-cell at the far edges).
-  std::uint32_t binOf(double x, double y) const {
+  std::uint32_t binOf(double x, double y, double z) const {
     // Sub-cells per metre, then one product per coordinate (no division in per-parcel loops).
-    const double fx = x * (sx / grid->dx), fy = y * (sy / grid->dy);
-    int gi = static_cast<int>(fx), gj = static_cast<int>(fy);
+    const double fx = x * (sx / grid->dx), fy = y * (sy / grid->dy), fz = z * (sz / grid->depth);
+    int gi = static_cast<int>(fx), gj = static_cast<int>(fy), sk = static_cast<int>(fz);
     gi = gi < 0 ? 0 : (gi >= grid->nx * sx ? grid->nx * sx - 1 : gi);
     gj = gj < 0 ? 0 : (gj >= grid->ny * sy ? grid->ny * sy - 1 : gj);
+    sk = sk < 0 ? 0 : (sk >= sz ? sz - 1 : sk);
     const int i = gi / sx, j = gj / sy;
     const int si = gi - i * sx, sj = gj - j * sy;
     return static_cast<std::uint32_t>(grid->index(i, j) * static_cast<std::size_t>(subcellsPerCell()) +
-                                      static_cast<std::size_t>(si + sx * sj));
+                                      static_cast<std::size_t>(si + sx * sj + sx * sy * sk));
   }
   /// Volume of one sub-cell, m^3.
   double subcellVolume() const { return grid->cellVolume() / subcellsPerCell(); }
 };
 
 /// Binning::binOf without its integer divisions, for per-parcel loops: with gi, gj the
-/// global sub-cell column and row (same floating-point expression and clamps as binOf, so
-/// the same bin), bin = tx[gi] + ty[gj] with tx = i S + si and ty = nx j S + sx sj
-/// (S sub-cells per cell), tabulated by bind(). Allocates only when the grid grows.
+/// global sub-cell column and row and sk the layer (same floating-point expression and
+/// clamps as binOf, so the same bin), bin = tx[gi] + ty[gj] + tz[sk] with tx = i S + si,
+/// ty = nx j S + sx sj and tz = sx sy sk (S sub-cells per cell), tabulated by bind().
+/// With one layer z is not read. Allocates only when the grid grows.
 class BinLocator {
  public:
   void bind(const Binning& binning);
-  std::uint32_t operator()(double x, double y) const {
-    return lookup(x, y, m_per_x, m_per_y, m_cols - 1, m_rows - 1, m_tx.data(), m_ty.data());
+  std::uint32_t operator()(double x, double y, double z) const {
+    const std::uint32_t b = lookup(x, y, m_per_x, m_per_y, m_cols - 1, m_rows - 1, m_tx.data(), m_ty.data());
+    return m_layers == 1 ? b : b + layer(z, m_per_z, m_layers - 1, m_tz.data());
   }
-  /// bins[k] = (*this)(x[k], y[k]) for k < n, in a loop that vectorises (table gathers).
-  void locate(const double* x, const double* y, std::size_t n, std::uint32_t* bins) const;
+  /// bins[k] = (*this)(x[k], y[k], z[k]) for k < n, in loops that vectorise (table gathers).
+  void locate(const double* x, const double* y, const double* z, std::size_t n, std::uint32_t* bins) const;
 
  private:
   /// The one formula: column and row as Binning::binOf forms them, clamped, then the tables.
@@ -71,10 +78,14 @@ class BinLocator {
     const int gi = static_cast<int>(x * per_x), gj = static_cast<int>(y * per_y);
     return tx[std::min(std::max(gi, 0), last_col)] + ty[std::min(std::max(gj, 0), last_row)];
   }
+  /// The layer's offset, as Binning::binOf forms sk.
+  static std::uint32_t layer(double z, double per_z, int last_layer, const std::uint32_t* tz) {
+    return tz[std::min(std::max(static_cast<int>(z * per_z), 0), last_layer)];
+  }
 
-  std::vector<std::uint32_t> m_tx, m_ty;  ///< bin offsets per sub-cell column / row
-  double m_per_x = 1.0, m_per_y = 1.0;    ///< sx / dx and sy / dy, as Binning::binOf forms them
-  int m_cols = 1, m_rows = 1;
+  std::vector<std::uint32_t> m_tx, m_ty, m_tz;  ///< bin offsets per sub-cell column / row / layer
+  double m_per_x = 1.0, m_per_y = 1.0, m_per_z = 1.0;  ///< sx / dx, sy / dy, sz / depth, as binOf forms them
+  int m_cols = 1, m_rows = 1, m_layers = 1;
 };
 
 /// Stable compaction of one per-parcel array: keeps field[k] for every k >= first with
@@ -88,13 +99,15 @@ void keepUnflagged(std::vector<T>& field, std::span<const std::uint8_t> flags, s
   field.resize(out);
 }
 
-/// Initial values of one parcel (named fields, no positional argument lists).
+/// Initial values of one parcel (named fields, no positional argument lists). z comes last
+/// so that the aggregate initialisers written before the slab had a depth keep their meaning.
 struct ParcelState {
   double x = 0.0, y = 0.0;           ///< m
   double u = 0.0, v = 0.0, w = 0.0;  ///< m/s
   double diameter = 0.0;             ///< m
   double density = 0.0;              ///< kg/m^3
   double weight = 1.0;               ///< real particles per parcel
+  double z = 0.0;                    ///< m, across the slab depth (one layer: its mid-plane)
 };
 
 /// Structure-of-arrays parcel storage.
@@ -114,8 +127,9 @@ class Parcels {
   void setNextId(std::uint64_t id) { m_next_id = id; }
   /// Checkpoint: every field in storage order and the next id, into `group`.
   void save(hid_t group) const;
-  /// Replaces the parcels with those save() wrote (same storage order and ids).
-  void restore(hid_t group);
+  /// Replaces the parcels with those save() wrote (same storage order and ids). A checkpoint
+  /// written before parcels had a z (always a single layer) puts every parcel at `plane_z`.
+  void restore(hid_t group, double plane_z);
   /// Removes every parcel whose flag is non-zero, keeping the order of the rest (stable
   /// compaction, so results do not depend on how removal was scheduled). `side_fields` are
   /// a client's own per-parcel arrays (one value per parcel, in storage order: the DEM's
@@ -127,12 +141,14 @@ class Parcels {
   // Field access (CONVENTIONS.md: accessors named after fields).
   std::span<double> x() { return m_x; }
   std::span<double> y() { return m_y; }
+  std::span<double> z() { return m_z; }
   std::span<double> u() { return m_u; }
   std::span<double> v() { return m_v; }
   std::span<double> w() { return m_w; }
   std::span<std::uint64_t> id() { return m_id; }
   std::span<const double> x() const { return m_x; }
   std::span<const double> y() const { return m_y; }
+  std::span<const double> z() const { return m_z; }
   std::span<const double> u() const { return m_u; }
   std::span<const double> v() const { return m_v; }
   std::span<const double> w() const { return m_w; }
@@ -184,7 +200,7 @@ class Parcels {
   /// First cell whose parcels start at or after parcel size() * part / parts.
   std::size_t firstCellOf(int part, int parts) const;
 
-  std::vector<double> m_x, m_y, m_u, m_v, m_w, m_diameter, m_density, m_weight;
+  std::vector<double> m_x, m_y, m_z, m_u, m_v, m_w, m_diameter, m_density, m_weight;
   std::vector<std::uint64_t> m_id;
   std::vector<std::uint32_t> m_bin;
   // Sort scratch: permutation, per-thread histograms, one buffer per field type.

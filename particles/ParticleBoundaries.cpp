@@ -49,11 +49,32 @@ RISER_SIMD_CLONES_WIDE std::size_t flagOutside(const double* __restrict x, const
   return outside;
 }
 
+/// As flagOutside, in three dimensions: also flags z outside [z_low, z_high).
+RISER_SIMD_CLONES_WIDE std::size_t flagOutside3(const double* __restrict x, const double* __restrict y,
+                                                const double* __restrict z, std::size_t n, double width,
+                                                double height, double z_low, double z_high,
+                                                std::uint8_t* __restrict flag) {
+  std::size_t outside = 0;
+#pragma omp parallel for simd schedule(static) reduction(+ : outside)
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool out = !((x[k] >= 0.0) & (x[k] < width) & (y[k] >= 0.0) & (y[k] < height) & (z[k] >= z_low) &
+                       (z[k] < z_high));
+    flag[k] = out;
+    outside += out;
+  }
+  return outside;
+}
+
 }  // namespace
+
+bool oneLayer(const core::Grid& grid, double diameter) { return grid.depth <= diameter * (1.0 + 1e-12); }
 
 ParticleBoundaries::ParticleBoundaries(const core::Grid& grid, const core::Boundaries& sides,
                                        const ParticleParams& particles)
-    : m_grid(grid), m_sides(sides), m_particles(particles) {
+    : m_grid(grid), m_sides(sides), m_particles(particles), m_planar(oneLayer(grid, particles.diameter)) {
+  const double r = 0.5 * particles.diameter;
+  m_z_low = m_planar ? 0.5 * grid.depth : (sides.periodicZ() ? 0.0 : r);
+  m_z_high = m_planar ? 0.5 * grid.depth : (sides.periodicZ() ? grid.depth : grid.depth - r);
   if (sides.left.kind == BoundaryKind::Inlet || sides.left.kind == BoundaryKind::Outlet ||
       sides.right.kind == BoundaryKind::Inlet || sides.right.kind == BoundaryKind::Outlet)
     throw std::invalid_argument("ParticleBoundaries: lateral sides must be walls or periodic");
@@ -75,27 +96,42 @@ void ParticleBoundaries::apply(Parcels& parcels) {
   const std::size_t n = parcels.size();
   double* x = parcels.x().data();
   double* y = parcels.y().data();
+  double* z = parcels.z().data();
   double* u = parcels.u().data();
   double* v = parcels.v().data();
+  double* w = parcels.w().data();
   const double e_w = m_particles.wall_restitution, width = m_grid.width, height = m_grid.height;
-  const bool periodic_x = m_sides.periodicX(), periodic_y = m_sides.periodicY();
+  const bool periodic_x = m_sides.periodicX(), periodic_y = m_sides.periodicY(), periodic_z = m_sides.periodicZ();
+  const bool planar = m_planar;
+  const double z_low = m_z_low, z_high = m_z_high, depth = m_grid.depth;
   const BoundaryKind bottom = m_sides.bottom.kind, top = m_sides.top.kind;
   m_leaving.resize(n);
   std::uint8_t* leaving_flag = m_leaving.data();
   m_removed_ids.clear();
-  if (flagOutside(x, y, n, width, height, leaving_flag) == 0) return;
+  const std::size_t outside = planar ? flagOutside(x, y, n, width, height, leaving_flag)
+                                     : flagOutside3(x, y, z, n, width, height, z_low, z_high, leaving_flag);
+  if (outside == 0) return;
   std::size_t leaving = 0;
+  std::uint64_t face_hits = 0;
   bool crossed_twice = false;
   // Each parcel outside on its own (parallel, static): wrap or rebound, or flag it as
   // leaving; the flag of "outside" becomes that of "leaving". Only integer counts are
   // reduced here, so the result does not depend on the threads.
-#pragma omp parallel for schedule(static) reduction(+ : leaving) reduction(|| : crossed_twice)
+#pragma omp parallel for schedule(static) reduction(+ : leaving, face_hits) reduction(|| : crossed_twice)
   for (std::size_t k = 0; k < n; ++k) {
     if (!leaving_flag[k]) continue;
     std::uint8_t flag = 0;
     if (periodic_x) crossed_twice = !wrap(x[k], width) || crossed_twice;
     else if (x[k] < 0.0) rebound(x[k], u[k], 0.0, e_w);
     else if (x[k] > width) rebound(x[k], u[k], width, e_w);
+    if (planar) {
+      // z is the mid-plane: nothing to do across the depth.
+    } else if (periodic_z) {
+      crossed_twice = !wrap(z[k], depth) || crossed_twice;
+    } else if (z[k] < z_low || z[k] > z_high) {  // seed 000 Eq. (17) at the face walls
+      rebound(z[k], w[k], z[k] < z_low ? z_low : z_high, e_w);
+      ++face_hits;
+    }
     if (periodic_y) {
       crossed_twice = !wrap(y[k], height) || crossed_twice;
     } else if (y[k] < 0.0 || y[k] >= height) {
@@ -109,16 +145,17 @@ void ParticleBoundaries::apply(Parcels& parcels) {
     }
     leaving_flag[k] = flag;
   }
+  m_face_hits += face_hits;
   if (crossed_twice)
     throw std::runtime_error("parcel crossed a periodic box more than once in one step: time step too large");
   if (leaving == 0) return;
   // The leavers in index order (serial: the mass sum has one fixed order).
   const auto ids = parcels.id();
-  const auto d = parcels.diameter(), rho = parcels.density(), w = parcels.weight();
+  const auto d = parcels.diameter(), rho = parcels.density(), weight = parcels.weight();
   for (std::size_t k = 0; k < n; ++k) {
     if (!leaving_flag[k]) continue;
     ++(y[k] < 0.0 ? m_balance.exited_bottom : m_balance.exited_top);
-    m_balance.mass_out += core::sphereMass(d[k], rho[k], w[k]);
+    m_balance.mass_out += core::sphereMass(d[k], rho[k], weight[k]);
     m_removed_ids.push_back(ids[k]);
   }
   parcels.removeFlagged(m_leaving);
@@ -135,6 +172,7 @@ void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed,
     p.x = rng.uniform(0.0, m_grid.width);
     // Entered at a uniformly distributed moment of the step, so the inlet band is uniform.
     p.y = std::min(v_in * dt * rng.uniform(), 0.999999 * m_grid.dy);
+    p.z = drawZ(rng);
     p.v = v_in;
     p.diameter = m_particles.diameter;
     p.density = m_particles.density;
@@ -159,12 +197,18 @@ void ParticleBoundaries::placeInitial(Parcels& parcels, std::uint64_t seed) {
     p.u = init.velocity_x + sd * rng.normal();
     p.v = init.velocity_y + sd * rng.normal();
     p.w = sd * rng.normal();
+    p.z = drawZ(rng);
     p.diameter = m_particles.diameter;
     p.density = m_particles.density;
     p.weight = m_particles.real_per_parcel;
     parcels.add(p);
   }
   m_balance.initial += count;
+}
+
+double ParticleBoundaries::drawZ(core::RandomStream& rng) const {
+  // One layer draws nothing, so the planar streams are those of the code before z.
+  return m_planar ? m_z_low : rng.uniform(m_z_low, m_z_high);
 }
 
 void ParcelBalance::save(hid_t group) const {

@@ -128,8 +128,8 @@ void ParticleMotion::CellScratch::fit(std::size_t n) {
     f->resize(n);
 }
 
-ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity)
-    : m_drag(std::move(drag)), m_no_drag(!m_drag->exertsForce()), m_gravity(gravity) {}
+ParticleMotion::ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity, DepthMotion depth)
+    : m_drag(std::move(drag)), m_no_drag(!m_drag->exertsForce()), m_gravity(gravity), m_depth(depth) {}
 
 void ParticleMotion::advance(Parcels& parcels, const gas::GasFieldView& gas, double dt,
                              DragExchange& exchange, std::span<const double> extra_force) {
@@ -181,6 +181,11 @@ RISER_SIMD_CLONES_WIDE void ParticleMotion::advanceBallistic(Parcels& parcels, d
     u[k] = u0 + g_x * dt;
     v[k] = v0 + g_y * dt;
   }
+  if (m_depth == DepthMotion::Pinned) return;
+  double* z = parcels.z().data();
+  const double* w = parcels.w().data();
+#pragma omp parallel for simd schedule(static)
+  for (long k = 0; k < n; ++k) z[k] += w[k] * dt;  // no force across the depth
 }
 
 RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
@@ -188,6 +193,7 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
     std::span<const double> extra_force, CellScratch& scratch) const {
   double* x = parcels.x().data() + begin;
   double* y = parcels.y().data() + begin;
+  double* z_pos = parcels.z().data() + begin;
   double* u = parcels.u().data() + begin;
   double* v = parcels.v().data() + begin;
   double* w = parcels.w().data() + begin;
@@ -245,7 +251,7 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
   double* c_jy = scratch.c_jy.data();
   // One loop per case of F_v and of the phi forms the cell needs, so that none has a branch
   // (vectorisable) and a cell whose parcels all relax slowly (or all fast) pays one form.
-  const auto update = [&](auto has_extra, auto form) __attribute__((always_inline)) {
+  const auto update = [&](auto has_extra, auto form, auto moves_z) __attribute__((always_inline)) {
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
       const double vol = core::sphereVolume(d[k]), m = rho[k] * vol, inv_m = inv_mass[k];
@@ -265,6 +271,7 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
       const double u1 = u0 + rx * p1, v1 = v0 + ry * p1;
       x[k] += u0 * dt + rx * p2;
       y[k] += v0 * dt + ry * p2;
+      if constexpr (decltype(moves_z)::value) z_pos[k] += w[k] * dt + rw * p2;
       u[k] = u1;
       v[k] = v1;
       w[k] += rw * p1;
@@ -286,13 +293,19 @@ RISER_SIMD_CLONES_WIDE ParticleMotion::CellTotals ParticleMotion::advanceCell(
   using Series = std::integral_constant<PhiForm, PhiForm::Series>;
   using Closed = std::integral_constant<PhiForm, PhiForm::Closed>;
   using Either = std::integral_constant<PhiForm, PhiForm::Either>;
-  const auto run = [&](auto has_extra) __attribute__((always_inline)) {
+  const auto by_form = [&](auto has_extra, auto moves_z) __attribute__((always_inline)) {
     if (z_max < PHI_SERIES_BELOW)
-      update(has_extra, Series{});
+      update(has_extra, Series{}, moves_z);
     else if (z_min >= PHI_SERIES_BELOW)
-      update(has_extra, Closed{});
+      update(has_extra, Closed{}, moves_z);
     else
-      update(has_extra, Either{});
+      update(has_extra, Either{}, moves_z);
+  };
+  const auto run = [&](auto has_extra) __attribute__((always_inline)) {
+    if (m_depth == DepthMotion::Free)
+      by_form(has_extra, std::true_type{});
+    else
+      by_form(has_extra, std::false_type{});
   };
   if (extra != nullptr)
     run(std::true_type{});

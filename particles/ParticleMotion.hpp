@@ -8,7 +8,9 @@
 ///   phi1(z) = (1 - e^-z)/z,  phi2(z) = (z - 1 + e^-z)/z^2,
 /// stable and accurate for dt >> tau_p = m/D (tau_p ~ 5 us at 1 um; the seed's particle step
 /// is 1e-7 s, its gas step 1e-5 s). The out-of-plane component w feels no gas velocity and
-/// no body force, only drag towards 0 (the gas has no w).
+/// no body force, only drag towards 0 (the gas is depth-averaged and has no w), so
+/// z(dt) = z + w dt phi1(k dt) exactly. In a slab of one layer z is the mid-plane and is not
+/// moved (DepthMotion::Pinned); w still relaxes and takes part in the collisions.
 
 #include <Eigen/Core>
 
@@ -48,10 +50,13 @@ struct DragExchange {
 double phi1(double z);
 double phi2(double z);
 
+/// Whether the step moves z (a slab deeper than one layer) or holds it (one layer, oneLayer()).
+enum class DepthMotion { Pinned, Free };
+
 class ParticleMotion {
  public:
   /// gravity: acceleration vector in the plane, m/s^2 (riser: (0, -9.80665)).
-  ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity);
+  ParticleMotion(std::unique_ptr<DragLaw> drag, Eigen::Vector2d gravity, DepthMotion depth = DepthMotion::Pinned);
 
   /// Advances every parcel over dt in the frozen gas and adds the exchanged drag to `exchange`
   /// (per gas cell of the parcel at the start of the step). `parcels` must be sorted (the
@@ -92,6 +97,7 @@ class ParticleMotion {
   std::unique_ptr<DragLaw> m_drag;
   bool m_no_drag = false;  ///< the law exerts no force: with a uniform pressure, advanceBallistic
   Eigen::Vector2d m_gravity;
+  DepthMotion m_depth;
   GasSampler m_sampler;  ///< the frozen gas of the current step
   std::vector<CellScratch> m_scratch;  ///< one per OpenMP thread; grows, never shrinks
 };

@@ -17,7 +17,7 @@ InletParams readInlet(const core::Node& node) {
                                  "solids mass flux G_s over the inlet (width x depth)");
   } else {
     in.number_flux = node.quantity("number_flux", "1/s", core::Range::nonNegative(),
-                                   "real particles entering per second (seed 000 Table 1: 1e6)");
+                                   "real particles entering per second through the whole inlet, width x depth (seed 000 Table 1: 1e6)");
   }
   in.velocity = node.quantity("velocity", "m/s", core::Range::nonNegative(), "vertical velocity of entering parcels");
   return in;

@@ -79,7 +79,15 @@ INSTANTIATE_TEST_SUITE_P(
         // Issue 18, item 12: removed, it did not conserve momentum (docs/dsmc.md).
         Bad{{"gas.coupling=implicit"},
             {"gas.coupling", "implicit was removed", "conserve momentum", "explicit"}},
-        Bad{{"gas.coupling=semi"}, {"gas.coupling", "unknown coupling 'semi'", "valid: explicit"}}),
+        Bad{{"gas.coupling=semi"}, {"gas.coupling", "unknown coupling 'semi'", "valid: explicit"}},
+        // Issue #19: what still works in the x-y plane only is refused in a deeper slab.
+        Bad{{"geometry.depth=6 um", "particles.cohesive_force=true"}, {"particles.cohesive_force", "geometry.depth"}},
+        Bad{{"geometry.depth=6 um", "agglomeration.tracking.move_as_one_body=true"},
+            {"agglomeration.tracking.move_as_one_body", "x-y plane"}},
+        Bad{{"geometry.depth=6 um"}, {"agglomeration.tracking.break_separation", "set it to 0"}},
+        Bad{{"collision.subcells=[2, 2, 3]"}, {"collision.subcells", "one layer"}},
+        Bad{{"collision.subcells=[2, 2, 3, 1]"}, {"collision.subcells", "[sx, sy, sz]"}},
+        Bad{{"boundaries.front_back.type=open"}, {"boundaries.front_back.type", "wall, periodic"}}),
     [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
       std::string name;
       for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -87,6 +95,13 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Case, ExplicitCouplingIsStillAccepted) { EXPECT_EQ(loadError({"gas.coupling=explicit"}), ""); }
+
+// A slab deeper than one particle is a valid DSMC case once the planar-only models are off.
+TEST(Case, DeepSlabWithPeriodicFacesIsAccepted) {
+  EXPECT_EQ(loadError({"geometry.depth=6 um", "agglomeration.tracking.break_separation=0",
+                       "boundaries.front_back.type=periodic"}),
+            "");
+}
 
 TEST(Case, ErrorsInTheFileCarryTheLine) {
   const fs::path p = fs::temp_directory_path() / "riser_bad_case.yaml";

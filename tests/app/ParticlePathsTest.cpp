@@ -20,7 +20,8 @@ namespace {
 
 /// Glass beads fed at 1 m/s into a quiescent gas between periodic sides, without gravity:
 /// the only force on the particles besides momentum-conserving collisions or contacts is the
-/// drag (seed 001's beads, so that a DEM path resolves them at weight 1 in seconds).
+/// drag (seed 001's beads, so that a DEM path resolves them at weight 1 in seconds; DEM keeps
+/// them on the mid-plane of the 6 mm slab, DSMC spreads them through it).
 core::Config minimalConfig(const std::string& path) {
   return core::Config::fromString(
       "run: {end_time: 10 ms, seed: 2, series_interval: 1 ms, sample_interval: 1 ms}\n"
@@ -31,6 +32,8 @@ core::Config minimalConfig(const std::string& path) {
       "particles:\n  diameter: 0.85 mm\n  density: 2500 kg/m^3\n  real_per_parcel: 1\n  time_step: 5e-5 s\n"
       "  drag: {model: beetstra}\n  inlet: {mass_flux: 32 kg/m^2/s, velocity: 1 m/s}\n"
       "cohesion: {hamaker: 1e-19 J}\n"
+      // The slab is 7 beads deep: DSMC parcels move in 3D there, where bonds cannot break yet.
+      "agglomeration: {tracking: {break_separation: 0}}\n"
       "collision: {model: " +
       path + "}\n");
 }

@@ -2,7 +2,9 @@
 // porosity (Eqs. 12-13); the particles: section.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/Config.hpp"
 #include "core/Constants.hpp"
@@ -51,6 +53,91 @@ TEST(ParticleBoundaries, PeriodicSidesWrap) {
   sides.apply(p);
   EXPECT_NEAR(p.x()[0], 0.75, 1e-15);
   EXPECT_NEAR(p.y()[0], 0.5, 1e-15);
+}
+
+core::Boundaries facesOf(const std::string& type) {
+  auto cfg = core::Config::fromString("bottom: {type: inlet, gas_velocity: 0.46}\nfront_back: {type: " + type + "}\n");
+  return core::Boundaries::fromYaml(cfg.root());
+}
+
+// Front and back walls: a sphere touches a face when its centre is d/2 from it, so centres
+// rebound at r and depth - r by Eq. (17) (normal component -e_w w, overshoot mirrored and
+// scaled), and each rebound is counted; periodic faces wrap z into [0, depth).
+TEST(ParticleBoundaries, FaceWallsReboundAtARadiusAndPeriodicFacesWrap) {
+  const double d = 1e-6, depth = 7.5e-6, r = 0.5e-6;
+  const auto grid = core::Grid::uniform(4, 4, 1.0, 1.0, depth);
+  const auto pp = params("wall_restitution: 0.6\n");
+  particles::ParticleBoundaries walls(grid, facesOf("wall"), pp);
+  EXPECT_FALSE(walls.planar());
+  particles::Parcels p;
+  p.add({0.5, 0.5, 0.1, 0.2, -2.0, d, 1600.0, 100.0, r - 0.1e-6});
+  p.add({0.5, 0.5, 0.1, 0.2, 1.0, d, 1600.0, 100.0, depth - r + 0.2e-6});
+  p.add({0.5, 0.5, 0.1, 0.2, 1.0, d, 1600.0, 100.0, 3e-6});
+  walls.apply(p);
+  EXPECT_NEAR(p.z()[0], r + 0.06e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(p.w()[0], 1.2);
+  EXPECT_DOUBLE_EQ(p.u()[0], 0.1);  // in-plane components kept (smooth wall)
+  EXPECT_NEAR(p.z()[1], depth - r - 0.12e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(p.w()[1], -0.6);
+  EXPECT_EQ(p.z()[2], 3e-6);
+  EXPECT_EQ(walls.faceWallHits(), 2u);
+  particles::ParticleBoundaries periodic(grid, facesOf("periodic"), pp);
+  particles::Parcels q;
+  q.add({0.5, 0.5, 0.0, 0.0, -1.0, d, 1600.0, 100.0, -1e-6});
+  q.add({0.5, 0.5, 0.0, 0.0, 1.0, d, 1600.0, 100.0, depth + 2e-6});
+  periodic.apply(q);
+  EXPECT_NEAR(q.z()[0], depth - 1e-6, 1e-18);
+  EXPECT_NEAR(q.z()[1], 2e-6, 1e-18);
+  EXPECT_EQ(q.w()[0], -1.0);
+  EXPECT_EQ(periodic.faceWallHits(), 0u);
+}
+
+// One layer (depth = d, seed 000's monolayer): every parcel placed or injected sits on the
+// mid-plane z = d/2 exactly, and the faces leave z and w alone (w is the collisions').
+// Deeper slabs draw z uniformly over the centres' range.
+TEST(ParticleBoundaries, OneLayerHoldsEveryCentreOnTheMidPlane) {
+  const double d = 1e-6;
+  const auto pp = params("inlet: {mass_flux: 0.45 kg/m^2/s, velocity: 1 m/s}\n"
+                         "initial: {solids_fraction: 0.001, granular_temperature: 1e-4}\n");
+  for (const double depth : {d, 7.5 * d}) {
+    const auto grid = core::Grid::uniform(4, 10, 0.01, 0.01, depth);
+    particles::ParticleBoundaries sides(grid, facesOf("wall"), pp);
+    EXPECT_EQ(sides.planar(), depth == d);
+    EXPECT_EQ(particles::oneLayer(grid, d), depth == d);
+    particles::Parcels p;
+    sides.placeInitial(p, 3);
+    for (int k = 0; k < 50; ++k) sides.inject(p, 1e-4, 3, static_cast<std::uint64_t>(k));
+    ASSERT_GT(p.size(), 1000u);
+    double z_min = 1.0, z_max = 0.0;
+    for (const double z : p.z()) {
+      z_min = std::min(z_min, z);
+      z_max = std::max(z_max, z);
+    }
+    if (depth == d) {
+      EXPECT_EQ(z_min, 0.5 * d);
+      EXPECT_EQ(z_max, 0.5 * d);
+      const std::vector<double> w(p.w().begin(), p.w().end());
+      sides.apply(p);
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        ASSERT_EQ(p.z()[k], 0.5 * d);
+        ASSERT_EQ(p.w()[k], w[p.id()[k]]);
+      }
+    } else {
+      EXPECT_GE(z_min, 0.5 * d);
+      EXPECT_LE(z_max, depth - 0.5 * d);
+      EXPECT_LT(z_min, 0.6 * d);  // spread over the whole range
+      EXPECT_GT(z_max, depth - 0.6 * d);
+    }
+  }
+}
+
+// The inlet's rate is the mass flux through width x depth: a slab 7.5 times deeper takes
+// 7.5 times the parcels per second (the same G_s and concentration).
+TEST(ParticleBoundaries, InletRateGrowsWithTheSlabDepth) {
+  const auto pp = params("inlet: {mass_flux: 0.45 kg/m^2/s, velocity: 1 m/s}\n");
+  const particles::ParticleBoundaries thin(core::Grid::uniform(4, 10, 0.05, 0.01, 1e-6), riserSides(), pp);
+  const particles::ParticleBoundaries deep(core::Grid::uniform(4, 10, 0.05, 0.01, 7.5e-6), riserSides(), pp);
+  EXPECT_NEAR(deep.parcelRate() / thin.parcelRate(), 7.5, 1e-12);
 }
 
 // The initial state: eps_s V / (V_p W) parcels (rounded), uniform in the domain, each of W
@@ -110,6 +197,18 @@ TEST(ParticleParams, NumberFluxIsConvertedAndBothFluxesAreAnError) {
   EXPECT_DOUBLE_EQ(def.diameter, 1e-6);
   EXPECT_DOUBLE_EQ(def.real_per_parcel, 100.0);
   EXPECT_DOUBLE_EQ(def.time_step, 1e-7);
+}
+
+// In a slab of any depth the solids fraction is the real solid volume over dx dy depth; with
+// depth = d it equals Eq. (13) applied to Eq. (12)'s areal fraction.
+TEST(Porosity, UsesTheSlabVolume) {
+  const double d = 1e-6;
+  const auto grid = core::Grid::uniform(3, 3, 3e-4, 3e-4, 7.5 * d);
+  particles::Parcels p;
+  for (int k = 0; k < 7; ++k) p.add({1.5e-4, 1.5e-4, 0.0, 0.0, 0.0, d, 1600.0, 100.0, 3e-6});
+  std::vector<double> eps(grid.cells());
+  particles::computePorosity(p, grid, eps);
+  EXPECT_NEAR(1.0 - eps[grid.index(1, 1)], 700.0 * core::PI * d * d * d / 6.0 / (1e-4 * 1e-4 * 7.5 * d), 1e-14);
 }
 
 // With depth = d the volume fraction equals Eq. (13) applied to Eq. (12)'s areal fraction.

@@ -166,7 +166,7 @@ TEST(Parcels, ResortIsTheIdentityUntilParcelsChangeBins) {
     std::vector<std::size_t> order(p.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return bins.binOf(p.x()[a], p.y()[a]) < bins.binOf(p.x()[b], p.y()[b]);
+      return bins.binOf(p.x()[a], p.y()[a], p.z()[a]) < bins.binOf(p.x()[b], p.y()[b], p.z()[b]);
     });
     std::vector<std::uint64_t> expected(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) expected[k] = p.id()[order[k]];

@@ -60,6 +60,45 @@ TEST(ParticleMotion, ExactRelaxationInUniformFlowForAnyStep) {
   }
 }
 
+// Across the depth there is no gas velocity and no force but drag: with Stokes drag the
+// exact step gives w = w0 e^(-t/tau) and z = z0 + w0 tau (1 - e^(-t/tau)) for any step
+// (DepthMotion::Free); with DepthMotion::Pinned (one layer) z never moves and w relaxes alike.
+TEST(ParticleMotion, DepthMotionIsExactRelaxationOrPinned) {
+  OwnedGas g(core::Grid::uniform(4, 4, 1.0, 1.0, 1.0), true, true);
+  const double d = 1e-6, rho = 1600.0, m = rho * core::PI * d * d * d / 6.0;
+  const double tau = m / (3.0 * core::PI * g.view.viscosity * d), t = 2.0 * tau;
+  for (const auto depth : {particles::DepthMotion::Free, particles::DepthMotion::Pinned}) {
+    for (const int steps : {1, 100}) {
+      particles::ParticleMotion motion(std::make_unique<particles::Stokes>(), {0.0, 0.0}, depth);
+      particles::Parcels p;
+      p.add({0.5, 0.5, 0.0, 0.0, 0.3, d, rho, 100.0, 0.4});
+      particles::DragExchange ex;
+      ex.resize(g.grid.cells());
+      for (int k = 0; k < steps; ++k) {
+        p.sortByBin({&g.grid, 1, 1, 2});
+        motion.advance(p, g.view, t / steps, ex);
+      }
+      const double e = std::exp(-t / tau);
+      EXPECT_NEAR(p.w()[0], 0.3 * e, 1e-13) << steps;
+      if (depth == particles::DepthMotion::Free)
+        EXPECT_NEAR(p.z()[0], 0.4 + 0.3 * tau * (1.0 - e), 1e-15) << steps;
+      else
+        EXPECT_EQ(p.z()[0], 0.4) << "one layer: z stays on its plane";
+      EXPECT_EQ(ex.total().norm(), 0.0) << "w gives the depth-averaged gas nothing";
+    }
+  }
+  // Free flight (no drag, uniform pressure: the ballistic path) moves z by w dt.
+  particles::ParticleMotion free(std::make_unique<particles::NoDrag>(), {0.0, 0.0}, particles::DepthMotion::Free);
+  particles::Parcels p;
+  p.add({0.5, 0.5, 0.0, 0.0, -0.5, d, rho, 1.0, 0.6});
+  particles::DragExchange ex;
+  ex.resize(g.grid.cells());
+  p.sortByBin({&g.grid, 1, 1});
+  free.advance(p, g.view, 0.2, ex);
+  EXPECT_NEAR(p.z()[0], 0.5, 1e-15);
+  EXPECT_EQ(p.w()[0], -0.5);
+}
+
 // Free flight (drag none) under gravity: x = x0 + v0 t + g t^2/2 exactly (phi2(0) = 1/2).
 TEST(ParticleMotion, BallisticWithoutDrag) {
   OwnedGas g(core::Grid::uniform(3, 3, 10.0, 10.0, 1e-6), true, true);

@@ -7,6 +7,11 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <filesystem>
+
+#include <hdf5.h>
+
+#include "core/Hdf5.hpp"
 #include "core/Random.hpp"
 #include "particles/Parcels.hpp"
 #include "test_util.hpp"
@@ -22,7 +27,7 @@ Parcels randomParcels(const core::Grid& grid, std::size_t n, std::uint64_t seed)
   core::RandomStream rng(seed, core::Stream::Test, 0, 0);
   for (std::size_t k = 0; k < n; ++k)
     p.add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), rng.normal(), rng.normal(), rng.normal(),
-           1e-6 * (1.0 + rng.uniform()), 1600.0, 100.0});
+           1e-6 * (1.0 + rng.uniform()), 1600.0, 100.0, rng.uniform(0.0, grid.depth)});
   return p;
 }
 
@@ -50,9 +55,29 @@ TEST(Binning, SubcellsOfACellAreConsecutive) {
   EXPECT_EQ(b.bins(), 4u * 5u * 6u);
   // Point in cell (2, 3), sub-cell (1, 2) of that cell.
   const double x = 2.0 + 0.75, y = 3.0 + 0.9;
-  EXPECT_EQ(b.binOf(x, y), grid.index(2, 3) * 6 + 1 + 2 * 2);
-  EXPECT_EQ(b.binOf(4.0, 5.0), grid.cells() * 6 - 1);  // far corner clamps into the last bin
+  EXPECT_EQ(b.binOf(x, y, 0.5), grid.index(2, 3) * 6 + 1 + 2 * 2);
+  EXPECT_EQ(b.binOf(x, y, 7.0), b.binOf(x, y, -3.0)) << "one layer: z plays no part";
+  EXPECT_EQ(b.binOf(4.0, 5.0, 1.0), grid.cells() * 6 - 1);  // far corner clamps into the last bin
   EXPECT_DOUBLE_EQ(b.subcellVolume(), 1.0 / 6.0);
+}
+
+// Layers across the depth follow the in-plane sub-cells of the same cell: bin = cell S + si
+// + sx sj + sx sy sk, and the sub-cell volume is the cell's over sx sy sz.
+TEST(Binning, LayersAcrossTheDepthAreTheOuterIndexOfACell) {
+  const auto grid = core::Grid::uniform(4, 5, 4.0, 5.0, 2.0);
+  const Binning b{&grid, 2, 3, 4};
+  EXPECT_EQ(b.bins(), 4u * 5u * 24u);
+  const double x = 2.0 + 0.75, y = 3.0 + 0.9, z = 1.3;  // layer 2 of 4 (0.5 m each)
+  EXPECT_EQ(b.binOf(x, y, z), grid.index(2, 3) * 24 + 1 + 2 * 2 + 6 * 2);
+  EXPECT_EQ(b.binOf(4.0, 5.0, 2.0), grid.cells() * 24 - 1);
+  EXPECT_EQ(b.binOf(x, y, -0.1), grid.index(2, 3) * 24 + 1 + 2 * 2) << "clamped into the first layer";
+  EXPECT_DOUBLE_EQ(b.subcellVolume(), 2.0 / 24.0);
+  // The locator gives the same bins.
+  Parcels p = randomParcels(grid, 2000, 4);
+  p.sortByBin(b);
+  for (std::size_t bin = 0; bin < b.bins(); ++bin)
+    for (std::size_t k = p.binStart(bin); k < p.binStart(bin + 1); ++k)
+      ASSERT_EQ(b.binOf(p.x()[k], p.y()[k], p.z()[k]), bin);
 }
 
 TEST(Parcels, SortMakesEachBinContiguousAndIsAStablePermutation) {
@@ -67,7 +92,7 @@ TEST(Parcels, SortMakesEachBinContiguousAndIsAStablePermutation) {
   EXPECT_EQ(p.binStart(b.bins()), p.size());
   for (std::size_t bin = 0; bin < b.bins(); ++bin) {
     for (std::size_t k = p.binStart(bin); k < p.binStart(bin + 1); ++k) {
-      EXPECT_EQ(b.binOf(p.x()[k], p.y()[k]), bin);
+      EXPECT_EQ(b.binOf(p.x()[k], p.y()[k], p.z()[k]), bin);
       if (k > p.binStart(bin)) {
         EXPECT_LT(p.id()[k - 1], p.id()[k]) << "stable: input order kept in a bin";
       }
@@ -99,15 +124,16 @@ TEST(Parcels, EveryFieldFollowsItsParcelMonodisperseOrNot) {
     for (std::size_t k = 0; k < 3000; ++k) {
       const double f = mono ? 1.0 : 1.0 + rng.uniform();
       state.push_back({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), rng.normal(), rng.normal(),
-                       rng.normal(), 1e-6 * f, 1600.0 * f, 100.0 * f});
+                       rng.normal(), 1e-6 * f, 1600.0 * f, 100.0 * f, rng.uniform(0.0, grid.depth)});
       p.add(state.back());
     }
     EXPECT_EQ(p.uniformProperties(), mono);
-    p.sortByBin(Binning{&grid, 2, 2});
+    p.sortByBin(Binning{&grid, 2, 2, 2});
     for (std::size_t k = 0; k < p.size(); ++k) {
       const particles::ParcelState& s = state[p.id()[k]];
       ASSERT_EQ(p.x()[k], s.x);
       ASSERT_EQ(p.y()[k], s.y);
+      ASSERT_EQ(p.z()[k], s.z);
       ASSERT_EQ(p.u()[k], s.u);
       ASSERT_EQ(p.v()[k], s.v);
       ASSERT_EQ(p.w()[k], s.w);
@@ -148,11 +174,13 @@ TEST(Parcels, SortIsIdenticalForOneAndTwoThreads) {
 TEST(Parcels, RemoveFlaggedKeepsOrderAndIds) {
   const auto grid = core::Grid::uniform(3, 3, 1.0, 1.0, 1.0);
   Parcels p = randomParcels(grid, 10, 1);
+  const std::vector<double> z_before(p.z().begin(), p.z().end());
   std::vector<std::uint8_t> flags(10, 0);
   flags[0] = flags[4] = flags[9] = 1;
   EXPECT_EQ(p.removeFlagged(flags), 3u);
   const std::vector<std::uint64_t> expected{1, 2, 3, 5, 6, 7, 8};
   EXPECT_TRUE(std::equal(expected.begin(), expected.end(), p.id().begin()));
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p.z()[k], z_before[p.id()[k]]) << "z moves with its parcel";
   EXPECT_EQ(p.size(), 7u);
   EXPECT_FALSE(p.sorted());
   EXPECT_EQ(p.nextId(), 10u);  // ids are never reused
@@ -239,6 +267,34 @@ TEST(Parcels, CellRangesCoverTheCellsAndSplitTheParcels) {
     }
     EXPECT_EQ(next, grid.cells());
   }
+}
+
+// Checkpoint round trip of every field, z included; a group written before parcels had a
+// z (the planar code) restores every parcel onto the given mid-plane.
+TEST(Parcels, SaveRestoreKeepsZAndPlacesOldCheckpointsOnTheMidPlane) {
+  const auto grid = core::Grid::uniform(3, 3, 1.0, 1.0, 0.5);
+  const Parcels p = randomParcels(grid, 50, 2);
+  const std::string path = (std::filesystem::temp_directory_path() / "riser_parcels_z.h5").string();
+  {
+    core::h5::File file(path, core::h5::Mode::Create);
+    p.save(core::h5::group(file.id(), "now").id());
+    const auto old = core::h5::group(file.id(), "planar");
+    p.save(old.id());
+    H5Ldelete(old.id(), "z", H5P_DEFAULT);
+  }
+  core::h5::File file(path, core::h5::Mode::Read);
+  Parcels now, planar;
+  now.restore(core::h5::openGroup(file.id(), "now").id(), 0.25);
+  planar.restore(core::h5::openGroup(file.id(), "planar").id(), 0.25);
+  ASSERT_EQ(now.size(), p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    EXPECT_EQ(now.z()[k], p.z()[k]);
+    EXPECT_EQ(now.x()[k], p.x()[k]);
+    EXPECT_EQ(now.id()[k], p.id()[k]);
+    EXPECT_EQ(planar.z()[k], 0.25);
+    EXPECT_EQ(planar.y()[k], p.y()[k]);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
