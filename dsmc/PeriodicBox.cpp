@@ -9,7 +9,7 @@
 
 namespace riser::dsmc {
 
-BoxParams BoxParams::fromYaml(const core::Node& node) {
+BoxParams BoxParams::fromYaml(const core::Node& node, double diameter) {
   BoxParams b;
   b.parcels = node.integer("parcels", b.parcels, core::Range::closed(2, 1e9), "parcels in the box");
   b.solids_fraction = node.number("solids_fraction", b.solids_fraction, core::Range::closed(1e-6, 0.5),
@@ -25,6 +25,14 @@ BoxParams BoxParams::fromYaml(const core::Node& node) {
                           "initial velocity distribution of each component") == "uniform";
   b.collision_time_fraction = node.number("collision_time_fraction", 0.0, core::Range::closed(0.0, 1.0),
                                           "> 0: particle step = this fraction of 1/nu(theta)");
+  b.cube = node.choice("shape", {"slab", "cube"}, "slab",
+                       "slab: square, one particle deep or box.depth; cube: periodic in x, y and z") == "cube";
+  b.depth = node.quantity("depth", "m", diameter, core::Range::positive(),
+                          "slab depth (default one particle diameter); a cube's depth is its side");
+  b.face_walls = node.choice("front_back", {"periodic", "wall"}, "periodic",
+                             "the slab's faces z = 0 and z = depth (a cube is periodic)") == "wall";
+  if (b.cube && (node.has("depth") || b.face_walls))
+    node.fail("shape", "a cube is periodic with depth = its side: drop box.depth and box.front_back");
   return b;
 }
 
@@ -44,17 +52,20 @@ double sonineA2(double e, int dimensions) {
 double sonineCoolingFactor(double a2) { return 1.0 + 3.0 * a2 / 16.0; }
 
 PeriodicBox::PeriodicBox(const core::Node& root, const agglomeration::CollisionRule& rule) {
-  m_box = BoxParams::fromYaml(root.child("box"));
+  const particles::ParticleParams probe = particles::ParticleParams::fromYaml(root.child("particles"));
+  m_box = BoxParams::fromYaml(root.child("box"), probe.diameter);
   const auto seed = static_cast<std::uint64_t>(
       root.child("run").integer("seed", 1, core::Range::atLeast(0), "random seed"));
   m_seed = seed;
-  // Geometry: depth d, square side from N W V_p = phi L^2 d.
-  const particles::ParticleParams probe = particles::ParticleParams::fromYaml(root.child("particles"));
-  const double area = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume() /
-                      (m_box.solids_fraction * probe.diameter);
-  const double side = std::sqrt(area);
-  const core::Grid grid = core::Grid::uniform(m_box.cells_x, m_box.cells_y, side, side, probe.diameter);
-  auto setup = DsmcStepSetup::fromYaml(root, grid, core::Boundaries::periodicBox(), rule, seed);
+  // Geometry from N W V_p = phi V: a square slab, V = L^2 depth, or a cube, V = L^3.
+  const double solids = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume();
+  const double side = m_box.cube ? std::cbrt(solids / m_box.solids_fraction)
+                                 : std::sqrt(solids / (m_box.solids_fraction * m_box.depth));
+  const core::Grid grid =
+      core::Grid::uniform(m_box.cells_x, m_box.cells_y, side, side, m_box.cube ? side : m_box.depth);
+  core::Boundaries sides = core::Boundaries::periodicBox();
+  if (m_box.face_walls) sides.front_back.kind = core::BoundaryKind::Wall;
+  auto setup = DsmcStepSetup::fromYaml(root, grid, sides, rule, seed);
   setup.gravity = {0.0, 0.0};
   m_fixed_dt = setup.particles.time_step;
   m_gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, true, true);
@@ -68,11 +79,17 @@ void PeriodicBox::place(std::uint64_t seed) {
   core::RandomStream rng(seed, core::Stream::Verification, 0, 0);
   auto& parcels = m_phase->parcels();
   parcels.reserve(static_cast<std::size_t>(m_box.parcels));
+  // The centres' range across the depth: the mid-plane of one layer, [0, depth) between
+  // periodic faces, [d/2, depth - d/2] between walls (ParticleBoundaries).
+  const double r = 0.5 * pp.diameter;
+  const bool planar = particles::oneLayer(grid, pp.diameter);
+  const double z_low = planar ? 0.5 * grid.depth : (m_box.face_walls ? r : 0.0);
+  const double z_high = planar ? 0.5 * grid.depth : (m_box.face_walls ? grid.depth - r : grid.depth);
   for (long k = 0; k < m_box.parcels; ++k) {
     particles::ParcelState p;
     p.x = rng.uniform(0.0, grid.width);
     p.y = rng.uniform(0.0, grid.height);
-    p.z = 0.5 * grid.depth;  // the box is one particle deep
+    p.z = planar ? z_low : rng.uniform(z_low, z_high);  // one layer draws nothing: the 2D boxes' stream
     p.diameter = pp.diameter;
     p.density = pp.density;
     p.weight = pp.real_per_parcel;
@@ -196,6 +213,19 @@ double PeriodicBox::solidsFraction() const {
   const auto& pp = m_phase->particles();
   return static_cast<double>(m_phase->parcels().size()) * pp.real_per_parcel * pp.volume() /
          (grid.width * grid.height * grid.depth);
+}
+
+double PeriodicBox::faceNumberDensity() const {
+  const auto& grid = m_phase->grid();
+  const auto& pp = m_phase->particles();
+  return static_cast<double>(m_phase->parcels().size()) * pp.real_per_parcel /
+         (grid.width * grid.height * (grid.depth - pp.diameter));
+}
+
+double PeriodicBox::depthTemperature() const {
+  double s2 = 0.0;
+  for (const double w : m_phase->parcels().w()) s2 += w * w;
+  return s2 / static_cast<double>(m_phase->parcels().size());
 }
 
 double PeriodicBox::theoryCollisionsPerParticle() const {

@@ -4,10 +4,13 @@
 ///
 /// YAML (`box:` plus the usual `particles:` and `collision:` sections):
 ///   box: {parcels: 100000, solids_fraction: 0.01, granular_temperature: 1e-4 m^2/s^2,
-///         cells: [8, 8], distribution: maxwellian | uniform, collision_time_fraction: 0.02}
-/// The box is square with depth = one particle diameter; its side follows from the parcel
-/// count and the solids fraction. With collision_time_fraction > 0 the particle step is
-/// that fraction of the current mean collision time 1/nu(theta) (adaptive, for cooling).
+///         cells: [8, 8], distribution: maxwellian | uniform, collision_time_fraction: 0.02,
+///         shape: slab | cube, depth: 1 um, front_back: periodic | wall}
+/// A slab (default) is square with depth = one particle diameter (seed 000's monolayer) or
+/// `depth`, its faces periodic or walls; a cube is periodic in all three directions, its
+/// depth its side. The side follows from the parcel count and the solids fraction. With
+/// collision_time_fraction > 0 the particle step is that fraction of the current mean
+/// collision time 1/nu(theta) (adaptive, for cooling).
 
 #include <memory>
 #include <string>
@@ -30,7 +33,11 @@ struct BoxParams {
   int cells_x = 8, cells_y = 8;
   bool uniform = false;                  ///< initial velocities uniform instead of Maxwellian
   double collision_time_fraction = 0.0;  ///< > 0: adaptive dt = fraction / nu(theta)
-  static BoxParams fromYaml(const core::Node& box);
+  bool cube = false;                     ///< a 3D periodic cube instead of a slab
+  double depth = 0.0;                    ///< slab depth, m (0: one particle diameter)
+  bool face_walls = false;               ///< slab faces are walls (particles.wall_restitution)
+  /// Reads `box:`; `diameter` is the particle's (the default slab depth).
+  static BoxParams fromYaml(const core::Node& box, double diameter);
 };
 
 /// Kinetic theory of hard spheres (seed 000 Eq. 19, read as collisions per particle per
@@ -75,6 +82,11 @@ class PeriodicBox {
   double collisionCellSonineA2() const;
   /// Exact solids fraction N W V_p / V_box.
   double solidsFraction() const;
+  /// Number density of centres next to a face wall: N W / (L^2 (depth - d)), the centres'
+  /// range being [d/2, depth - d/2] (ParticleBoundaries), 1/m^3.
+  double faceNumberDensity() const;
+  /// Variance of w, m^2/s^2 (the mean is zero in the box).
+  double depthTemperature() const;
   /// nu of collisionsPerParticle() at the collision-cell theta, with g0 = 1 or Carnahan-Starling.
   double theoryCollisionsPerParticle() const;
   /// Draws fresh velocities (the configured distribution, zero mean) for replica k of an

@@ -126,6 +126,59 @@ VerificationResult maxwellian(core::Config& cfg) {
   return finish(r);
 }
 
+// 1b. The same in a 3D periodic cube with sub-cells through the depth (issue #19).
+VerificationResult collisionFrequency3d(core::Config& cfg) {
+  VerificationResult r = collisionFrequency(cfg);
+  r.name = "collision_frequency_3d";
+  return r;
+}
+
+// 2b. Haff's law in a 3D periodic cube (issue #19).
+VerificationResult haff3d(core::Config& cfg) {
+  VerificationResult r = haff(cfg);
+  r.name = "haff_3d";
+  return r;
+}
+
+// 9. Rebounds on the front and back walls of an elastic slab against the kinetic-theory wall
+// flux: the centres that reach a wall per unit area and time are n <w+> = n sqrt(theta_z /
+// (2 pi)) (Chapman & Cowling 1970, sec. 3.42, for a Maxwellian), with n the centres' number
+// density next to the wall, N/(L^2 (depth - d)) (they fill [d/2, depth - d/2]) and theta_z
+// the variance of w. Counted per parcel: hits = 2 faces x L^2 x (n/W) sqrt(theta_z/(2 pi)) t.
+VerificationResult faceWallFlux(core::Config& cfg) {
+  const core::Node v = cfg.root().child("verification");
+  const double crossings = v.number("crossings_per_parcel", 4.0, core::Range::positive(),
+                                    "expected wall hits per parcel (sets the statistics)");
+  const long samples = v.integer("samples", 10, core::Range::closed(1, 1000), "times theta_z is averaged over");
+  const double sigmas = v.number("sigmas", 4.0, core::Range::positive(), "tolerance in Poisson standard errors");
+  agglomeration::InelasticRebound elastic(1.0);
+  PeriodicBox box(cfg.root(), elastic);
+  const auto& grid = box.phase().grid();
+  const double weight = box.phase().particles().real_per_parcel, area = grid.width * grid.height;
+  const double n = static_cast<double>(box.phase().parcels().size());
+  // Per-parcel hit rate 2 sqrt(theta_z/(2 pi))/(depth - d); run until `crossings` each.
+  const double rate0 = 2.0 * std::sqrt(box.depthTemperature() / (2.0 * core::PI)) /
+                       (grid.depth - box.phase().particles().diameter);
+  const double t_end = crossings / rate0;
+  double theta_sum = 0.0;
+  for (long k = 1; k <= samples; ++k) {
+    box.runUntil(t_end * static_cast<double>(k) / static_cast<double>(samples));
+    theta_sum += box.depthTemperature();
+  }
+  const double theta_z = theta_sum / static_cast<double>(samples);
+  const auto hits = static_cast<double>(box.phase().boundaries().faceWallHits());
+  const double expected = 2.0 * area * box.faceNumberDensity() / weight * std::sqrt(theta_z / (2.0 * core::PI)) * t_end;
+  const double sd = 1.0 / std::sqrt(expected);
+  VerificationResult r{"face_wall_flux", hits, expected, std::abs(hits / expected - 1.0), sigmas * sd, false, {}, {}, {}};
+  r.details = {{"theta_z", theta_z}, {"parcels", n}};
+  r.description = fmt::format(
+      "front/back wall hits of an elastic slab of depth {:.3g} d vs 2 L^2 (n/W) sqrt(theta_z/(2 pi)) t, "
+      "n = N/(L^2 (depth - d)); {:.0f} hits expected, Poisson 1-sigma {:.2f}%, tolerance {} sigma; "
+      "{:.0f} parcels, {} particle steps",
+      grid.depth / box.phase().particles().diameter, expected, 100.0 * sd, sigmas, n, box.phase().stepIndex());
+  return finish(r);
+}
+
 /// A single parcel falling from rest in quiescent gas (no pressure gradient).
 struct Settling {
   double measured = 0.0, root = 0.0, stokes = 0.0, reynolds = 0.0;
@@ -268,7 +321,10 @@ const VerificationRegistry& verificationCases() {
   static const VerificationRegistry registry{
       {"agglomeration_fraction", &agglomerationFraction},
       {"collision_frequency", &collisionFrequency},
+      {"collision_frequency_3d", &collisionFrequency3d},
+      {"face_wall_flux", &faceWallFlux},
       {"haff", &haff},
+      {"haff_3d", &haff3d},
       {"maxwellian", &maxwellian},
       {"stokes_settling", &stokesSettling},
       {"terminal_velocity", &terminalVelocity},

@@ -302,6 +302,15 @@ TEST(Cli, VerifyListsCasesAndRunsOne) {
   EXPECT_TRUE(fs::exists(dir / "verification.json"));
 }
 
+// Issue #19: the 3D cases are listed (above) and run by name.
+TEST(Cli, VerifyRunsThe3dCases) {
+  for (const char* name : {"collision_frequency_3d", "face_wall_flux"}) {
+    const auto r = runRiser(std::string("verify ") + name + " --json");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("\"passed\": true"), std::string::npos) << r.output;
+  }
+}
+
 namespace {
 
 /// Every dataset under `group` of two run files, compared bit for bit.

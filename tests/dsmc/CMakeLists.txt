@@ -16,7 +16,7 @@ target_link_libraries(dsmc_long_tests PRIVATE riser_dsmc GTest::gtest GTest::gte
 target_include_directories(dsmc_long_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(dsmc_long_tests PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
                                                    RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-foreach(case E08 E095 ProbabilitySchemeE06 MoreParcelsE06)
+foreach(case E08 E095 ProbabilitySchemeE06 MoreParcelsE06 Cube3dE09 Cube3dE07)
   add_test(NAME HaffLong.${case} COMMAND dsmc_long_tests --gtest_filter=HaffLong.${case})
   set_tests_properties(HaffLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 600 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()

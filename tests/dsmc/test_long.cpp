@@ -1,5 +1,5 @@
 // Long verification (CTest labels dsmc;long): Haff's law at e = 0.8 and 0.95, the
-// probability scheme on Haff, and the coupled gas-particle periodic box.
+// probability scheme on Haff, more parcels, and Haff in a 3D cube at e = 0.9 and 0.7.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -30,5 +30,10 @@ TEST(HaffLong, E08) { EXPECT_TRUE(run("haff", {"particles.restitution=0.8"}).pas
 TEST(HaffLong, E095) { EXPECT_TRUE(run("haff", {"particles.restitution=0.95"}).passed); }
 TEST(HaffLong, ProbabilitySchemeE06) { EXPECT_TRUE(run("haff", {"collision.scheme=probability"}).passed); }
 TEST(HaffLong, MoreParcelsE06) { EXPECT_TRUE(run("haff", {"box.parcels=80000", "run.seed=2"}).passed); }
+
+// Haff in a 3D periodic cube (issue #19), e = 0.9 and 0.7, a2 = -0.0146 and +0.0013 (rate
+// -0.27 % and +0.02 %), the same 3 % on the worst of 20 times to 10 tau0 as the slab cases.
+TEST(HaffLong, Cube3dE09) { EXPECT_TRUE(run("haff_3d", {"particles.restitution=0.9"}).passed); }
+TEST(HaffLong, Cube3dE07) { EXPECT_TRUE(run("haff_3d", {"particles.restitution=0.7"}).passed); }
 
 }  // namespace

@@ -54,6 +54,31 @@ TEST_P(CollisionFrequency, ProbabilitySchemeMatchesToo) {
 }
 INSTANTIATE_TEST_SUITE_P(SolidsFractions, CollisionFrequency, ::testing::Values("0.001", "0.01", "0.05"));
 
+// 1b. Collision frequency in a 3D periodic cube (issue #19): cubic sub-cells, 8 through the
+// depth, Enskog with the Carnahan-Starling g0 at eps_s = 0.05 and 0.2 (g0 = 1.24 and 1.76).
+// 1e5 events per run, Poisson sd 0.32 %: the 3 % of the issue is 9 sd, and what a 3D binning
+// or the sub-cell volume could get wrong (a factor sz = 8 or the 2/3 of Eq. 13) is far outside.
+// Measured +0.2 % / -0.2 % (seeds 7, 8) at 0.05 and -0.15 / -0.14 % at 0.2.
+class CollisionFrequency3d : public ::testing::TestWithParam<const char*> {};
+TEST_P(CollisionFrequency3d, MatchesEnskogWithCarnahanStarlingInACube) {
+  const std::string set = std::string("box.solids_fraction=") + GetParam();
+  const auto r = run("collision_frequency_3d", {set.c_str()});
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_LT(r.error, 0.03);
+}
+INSTANTIATE_TEST_SUITE_P(SolidsFractions, CollisionFrequency3d, ::testing::Values("0.05", "0.2"));
+
+// 9. Front and back walls of a slab 7.5 d deep: rebounds against the kinetic-theory wall flux
+// n sqrt(theta_z/(2 pi)), within 4 Poisson sd of the expected 2e5 hits (0.9 %); a wall placed
+// at the face instead of a radius in would be 1/7.5 = 13 % off, a non-Maxwellian w or a lost
+// rebound shows too. Hits of one parcel are more regular than Poisson, so 4 sd is conservative.
+TEST(FaceWallFlux, SlabWallsAreHitAtTheKineticTheoryFlux) {
+  const auto r = run("face_wall_flux");
+  EXPECT_TRUE(r.passed) << r.description;
+  const auto deeper = run("face_wall_flux", {"box.depth=20um", "collision.subcells=[2, 2, 8]", "run.seed=14"});
+  EXPECT_TRUE(deeper.passed) << deeper.description;
+}
+
 // 2. Haff's law over 10 tau0 with the homogeneous cooling state's rate (van Noije & Ernst
 // 1998: tau = tau0/(1 + 3 a2/16), d = 3), e = 0.3, 0.4, 0.6 here (0.8, 0.95 in the long set).
 // Tolerance 3 % on the worst of 20 times, from 10 seeds x 5 restitutions with 2e4 parcels:
@@ -69,6 +94,14 @@ TEST_P(Haff, CoolingFollowsHaffsLawWithTheSonineCorrection) {
   EXPECT_TRUE(r.passed) << r.description;
 }
 INSTANTIATE_TEST_SUITE_P(Restitution, Haff, ::testing::Values("0.3", "0.4", "0.6"));
+
+// 2b. Haff's law in a 3D periodic cube (issue #19) with sub-cells through the depth, e = 0.7
+// here (0.9 and 0.7 again in the long set), the same 3 % on the worst of 20 times to 10 tau0.
+// Measured worst 0.7 % and 1.2 % (seeds 11, 12); e = 0.9: 0.8 % and 0.5 %.
+TEST(Haff3d, CoolingInACubeFollowsHaffsLawWithTheSonineCorrection) {
+  const auto r = run("haff_3d", {"particles.restitution=0.7"});
+  EXPECT_TRUE(r.passed) << r.description;
+}
 
 // The non-Gaussianity that sets the correction: the DSMC's fourth cumulant after 2 tau0 at
 // e = 0.3 against van Noije & Ernst's 3D a2 = 0.118. Over 10 seeds it measured 0.108
