@@ -2,7 +2,8 @@
 // per cell, 1 um, di_felice drag, NTC in 2 x 2 sub-cells, walls + periodic top/bottom so the
 // population stays fixed; in quiescent gas, and as ntc_flowing with the gas rising at 1 m/s
 // so that the sort has parcels to move), and collisions resolved per second in a cooling box
-// (1e5 parcels, eps_s = 0.05, e = 0.9). Threads: set OMP_NUM_THREADS; threadScaling measures
+// (1e5 parcels, eps_s = 0.05, e = 0.9); ntc_slab3d and ntc_flowing_slab3d put the base case's
+// parcels in a slab 7.5 d deep with sub-cells through it (issue #19). Threads: set OMP_NUM_THREADS; threadScaling measures
 // the 2-thread speed-up itself, alternating 1 and 2 threads within one run.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "agglomeration/InelasticRebound.hpp"
@@ -35,13 +37,17 @@ struct BaseCase {
   gas::GasFieldView view;
 
   /// gas_speed: uniform upward gas velocity, m/s; the parcels start at it. rows: cell rows
-  /// of the 40-cell-wide, 5 cm x (rows / 150) m riser (150: the base case).
-  explicit BaseCase(const std::string& scheme, double gas_speed = 0.0, int rows = 150)
-      : grid(core::Grid::uniform(40, rows, 0.05, rows / 150.0, 1e-6)) {
-    auto cfg = core::Config::fromString(
-        "particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme + "}\n");
+  /// of the 40-cell-wide, 5 cm x (rows / 150) m riser (150: the base case). layers > 0: a
+  /// slab 7.5 d deep between front and back walls with that many sub-cells through it (the
+  /// same parcels per cell, spread over z), instead of the one-layer slab.
+  explicit BaseCase(const std::string& scheme, double gas_speed = 0.0, int rows = 150, int layers = 0)
+      : grid(core::Grid::uniform(40, rows, 0.05, rows / 150.0, layers > 0 ? 7.5e-6 : 1e-6)) {
+    const std::string subcells = layers > 0 ? ", subcells: [2, 2, " + std::to_string(layers) + "]" : "";
+    auto cfg = core::Config::fromString("particles: {drag: {model: di_felice}}\ncollision: {scheme: " + scheme +
+                                        subcells + "}\n");
     core::Boundaries sides = core::Boundaries::periodicBox();
     sides.left.kind = sides.right.kind = core::BoundaryKind::Wall;
+    if (layers > 0) sides.front_back.kind = core::BoundaryKind::Wall;
     auto setup = dsmc::DsmcStepSetup::fromYaml(cfg.root(), grid, sides, rule, 1);
     gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, false, true);
     phase = std::make_unique<dsmc::DsmcStep>(std::move(setup));
@@ -49,9 +55,12 @@ struct BaseCase {
     const std::size_t n = 50 * grid.cells();
     phase->parcels().reserve(n);
     // Granular temperature 1e-4 m^2/s^2 (cm/s fluctuations, as in seed 000 Fig. 9).
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t k = 0; k < n; ++k) {
       phase->parcels().add({rng.uniform(0.0, grid.width), rng.uniform(0.0, grid.height), 0.01 * rng.normal(),
-                            gas_speed + 0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0});
+                            gas_speed + 0.01 * rng.normal(), 0.01 * rng.normal(), 1e-6, 1600.0, 100.0,
+                            0.5 * grid.depth});
+      if (layers > 0) phase->parcels().z()[k] = rng.uniform(0.5e-6, grid.depth - 0.5e-6);
+    }
     // The parcels' own porosity (eps_g ~ 0.9997), as a coupled run has: the drag law then
     // pays its voidage power eps^(2 - delta) as it does in the riser.
     std::vector<double> eps(grid.cells());
@@ -63,11 +72,15 @@ struct BaseCase {
   }
 };
 
-void particleStep(benchmark::State& state, const std::string& scheme, double gas_speed) {
-  BaseCase base(scheme, gas_speed);
+void particleStep(benchmark::State& state, const std::string& scheme, double gas_speed, int layers = 0) {
+  BaseCase base(scheme, gas_speed, 150, layers);
   const auto& view = base.view;
   for (int k = 0; k < 5; ++k) base.phase->step(view, 1e-7);  // warm-up: buffers reach size
+  base.phase->resetStageTimes();
   for (auto _ : state) base.phase->step(view, 1e-7);
+  // Wall time of each stage per step, ms (DsmcStep::StageTimes): where a change's cost goes.
+  for (const auto& [name, seconds] : base.phase->stageTimes().named())
+    state.counters[std::string(name) + "_ms"] = 1e3 * seconds / static_cast<double>(state.iterations());
   state.counters["parcel_steps_per_s"] = benchmark::Counter(
       static_cast<double>(base.phase->parcels().size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["threads"] = omp_get_max_threads();
@@ -79,6 +92,19 @@ BENCHMARK_CAPTURE(particleStep, probability, std::string("probability"), 0.0)
 // Gas rising at 1 m/s carrying the parcels (riser-like): ~0.1 um per step, so some parcels
 // change sub-cell every step and the sort must permute (no identity shortcut).
 BENCHMARK_CAPTURE(particleStep, ntc_flowing, std::string("ntc"), 1.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Issue #19: the same parcels in a slab 7.5 d deep with front and back walls, z moving, and
+// sub-cells [2, 2, 3] through the depth (3D cells).
+BENCHMARK_CAPTURE(particleStep, ntc_slab3d, std::string("ntc"), 0.0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The same slab with one and two layers of sub-cells (12.5 and 6 parcels per sub-cell).
+BENCHMARK_CAPTURE(particleStep, ntc_slab3d_1layer, std::string("ntc"), 0.0, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, ntc_slab3d_2layers, std::string("ntc"), 0.0, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(particleStep, ntc_flowing_slab3d, std::string("ntc"), 1.0, 3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
