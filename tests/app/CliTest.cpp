@@ -1,6 +1,7 @@
 // The `riser` command line as a user meets it: exit status 0 / 2 / 1, messages, outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -350,6 +351,31 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
     expectSameDatasets(full / "run.h5", part / "run.h5", group);
   }
   expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", "particles/parcels");
+}
+
+// Issue #19: a slab 6 particles deep (z moving, front and back walls, sub-cells through the
+// depth) restarts bit-identically as well: z is in the checkpoint.
+TEST(Cli, SlabRestartIsBitIdenticalToAnUninterruptedRun) {
+  const std::string sets =
+      " --overwrite --no-post --set geometry.depth=6um --set agglomeration.tracking.break_separation=0"
+      " --set \"collision.subcells=[2, 2, 3]\"";
+  const fs::path full = fs::temp_directory_path() / "riser_slab_restart_full";
+  const fs::path part = fs::temp_directory_path() / "riser_slab_restart_part";
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + sets).status, 0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() + sets + " --set run.end_time=9ms").status, 0);
+  const auto r = runRiser("run --restart " + part.string() + " --no-post --set run.end_time=20ms");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* group : {"time_series", "fields", "parcels/frame_2"}) {
+    expectSameDatasets(full / "run.h5", part / "run.h5", group);
+  }
+  expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", "particles/parcels");
+  riser::core::h5::File f((full / "checkpoint.h5").string(), riser::core::h5::Mode::Read);
+  const auto z = riser::core::h5::readArray(f.id(), "particles/parcels/z").data;
+  ASSERT_GT(z.size(), 100u);
+  EXPECT_LT(*std::min_element(z.begin(), z.end()), 1e-6);  // spread through the depth, inside [d/2, depth - d/2]
+  EXPECT_GT(*std::max_element(z.begin(), z.end()), 5e-6);
+  EXPECT_GE(*std::min_element(z.begin(), z.end()), 0.5e-6);
+  EXPECT_LE(*std::max_element(z.begin(), z.end()), 5.5e-6);
 }
 
 // The DEM path restarts bit-identically too: its checkpoint holds the angular velocities,
