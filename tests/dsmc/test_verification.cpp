@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(SolidsFractions, CollisionFrequency, ::testing::Values(
 // depth, Enskog with the Carnahan-Starling g0 at eps_s = 0.05 and 0.2 (g0 = 1.24 and 1.76).
 // 1e5 events per run, Poisson sd 0.32 %: the 3 % of the issue is 9 sd, and what a 3D binning
 // or the sub-cell volume could get wrong (a factor sz = 8 or the 2/3 of Eq. 13) is far outside.
-// Measured +0.2 % / -0.2 % (seeds 7, 8) at 0.05 and -0.15 / -0.14 % at 0.2.
+// Measured -0.21 % / -0.19 % (seeds 7, 8) at 0.05 and +0.15 % / +0.14 % at 0.2.
 class CollisionFrequency3d : public ::testing::TestWithParam<const char*> {};
 TEST_P(CollisionFrequency3d, MatchesEnskogWithCarnahanStarlingInACube) {
   const std::string set = std::string("box.solids_fraction=") + GetParam();
