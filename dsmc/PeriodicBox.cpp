@@ -9,7 +9,7 @@
 
 namespace riser::dsmc {
 
-BoxParams BoxParams::fromYaml(const core::Node& node) {
+BoxParams BoxParams::fromYaml(const core::Node& node, double diameter) {
   BoxParams b;
   b.parcels = node.integer("parcels", b.parcels, core::Range::closed(2, 1e9), "parcels in the box");
   b.solids_fraction = node.number("solids_fraction", b.solids_fraction, core::Range::closed(1e-6, 0.5),
@@ -25,6 +25,14 @@ BoxParams BoxParams::fromYaml(const core::Node& node) {
                           "initial velocity distribution of each component") == "uniform";
   b.collision_time_fraction = node.number("collision_time_fraction", 0.0, core::Range::closed(0.0, 1.0),
                                           "> 0: particle step = this fraction of 1/nu(theta)");
+  b.cube = node.choice("shape", {"slab", "cube"}, "slab",
+                       "slab: square, one particle deep or box.depth; cube: periodic in x, y and z") == "cube";
+  b.depth = node.quantity("depth", "m", diameter, core::Range::positive(),
+                          "slab depth (default one particle diameter); a cube's depth is its side");
+  b.face_walls = node.choice("front_back", {"periodic", "wall"}, "periodic",
+                             "the slab's faces z = 0 and z = depth (a cube is periodic)") == "wall";
+  if (b.cube && (node.has("depth") || b.face_walls))
+    node.fail("shape", "a cube is periodic with depth = its side: drop box.depth and box.front_back");
   return b;
 }
 
@@ -44,17 +52,20 @@ double sonineA2(double e, int dimensions) {
 double sonineCoolingFactor(double a2) { return 1.0 + 3.0 * a2 / 16.0; }
 
 PeriodicBox::PeriodicBox(const core::Node& root, const agglomeration::CollisionRule& rule) {
-  m_box = BoxParams::fromYaml(root.child("box"));
+  const particles::ParticleParams probe = particles::ParticleParams::fromYaml(root.child("particles"));
+  m_box = BoxParams::fromYaml(root.child("box"), probe.diameter);
   const auto seed = static_cast<std::uint64_t>(
       root.child("run").integer("seed", 1, core::Range::atLeast(0), "random seed"));
   m_seed = seed;
-  // Geometry: depth d, square side from N W V_p = phi L^2 d.
-  const particles::ParticleParams probe = particles::ParticleParams::fromYaml(root.child("particles"));
-  const double area = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume() /
-                      (m_box.solids_fraction * probe.diameter);
-  const double side = std::sqrt(area);
-  const core::Grid grid = core::Grid::uniform(m_box.cells_x, m_box.cells_y, side, side, probe.diameter);
-  auto setup = DsmcStepSetup::fromYaml(root, grid, core::Boundaries::periodicBox(), rule, seed);
+  // Geometry from N W V_p = phi V: a square slab, V = L^2 depth, or a cube, V = L^3.
+  const double solids = static_cast<double>(m_box.parcels) * probe.real_per_parcel * probe.volume();
+  const double side = m_box.cube ? std::cbrt(solids / m_box.solids_fraction)
+                                 : std::sqrt(solids / (m_box.solids_fraction * m_box.depth));
+  const core::Grid grid =
+      core::Grid::uniform(m_box.cells_x, m_box.cells_y, side, side, m_box.cube ? side : m_box.depth);
+  core::Boundaries sides = core::Boundaries::periodicBox();
+  if (m_box.face_walls) sides.front_back.kind = core::BoundaryKind::Wall;
+  auto setup = DsmcStepSetup::fromYaml(root, grid, sides, rule, seed);
   setup.gravity = {0.0, 0.0};
   m_fixed_dt = setup.particles.time_step;
   m_gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, true, true);
@@ -68,10 +79,17 @@ void PeriodicBox::place(std::uint64_t seed) {
   core::RandomStream rng(seed, core::Stream::Verification, 0, 0);
   auto& parcels = m_phase->parcels();
   parcels.reserve(static_cast<std::size_t>(m_box.parcels));
+  // The centres' range across the depth: the mid-plane of one layer, [0, depth) between
+  // periodic faces, [d/2, depth - d/2] between walls (ParticleBoundaries).
+  const double r = 0.5 * pp.diameter;
+  const bool planar = particles::oneLayer(grid, pp.diameter);
+  const double z_low = planar ? 0.5 * grid.depth : (m_box.face_walls ? r : 0.0);
+  const double z_high = planar ? 0.5 * grid.depth : (m_box.face_walls ? grid.depth - r : grid.depth);
   for (long k = 0; k < m_box.parcels; ++k) {
     particles::ParcelState p;
     p.x = rng.uniform(0.0, grid.width);
     p.y = rng.uniform(0.0, grid.height);
+    p.z = planar ? z_low : rng.uniform(z_low, z_high);  // one layer draws nothing: the 2D boxes' stream
     p.diameter = pp.diameter;
     p.density = pp.density;
     p.weight = pp.real_per_parcel;
@@ -98,16 +116,16 @@ void PeriodicBox::drawVelocities(std::uint64_t replica) {
   // would leak into the thermal motion as parcels mix; docs/dsmc.md, Haff's law).
   const particles::Binning binning = m_phase->collisions().binning();
   std::vector<double> n(binning.bins(), 0.0), su(n), sv(n), sw(n);
-  const auto x = parcels.x(), y = parcels.y();
+  const auto x = parcels.x(), y = parcels.y(), z = parcels.z();
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    const auto b = binning.binOf(x[k], y[k]);
+    const auto b = binning.binOf(x[k], y[k], z[k]);
     n[b] += 1.0;
     su[b] += u[k];
     sv[b] += v[k];
     sw[b] += w[k];
   }
   for (std::size_t k = 0; k < parcels.size(); ++k) {
-    const auto b = binning.binOf(x[k], y[k]);
+    const auto b = binning.binOf(x[k], y[k], z[k]);
     u[k] -= su[b] / n[b];
     v[k] -= sv[b] / n[b];
     w[k] -= sw[b] / n[b];
@@ -136,7 +154,7 @@ double PeriodicBox::collisionCellTemperature() const {
   const auto& p = m_phase->parcels();
   m_locate.bind(m_phase->collisions().binning());
   m_moments.assign(m_phase->collisions().binning().bins(), BinMoments{0.0, 0.0, 0.0, 0.0, 0.0});
-  const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  const auto x = p.x(), y = p.y(), z = p.z(), u = p.u(), v = p.v(), w = p.w();
   // Parcels are nearly in bin order (sorted at the start of the last step), so the sums run
   // in registers over each run of one bin and are added to the bin when the run ends; adding
   // straight into the bin would chain every parcel's adds through memory.
@@ -152,7 +170,7 @@ double PeriodicBox::collisionCellTemperature() const {
     run = {0.0, 0.0, 0.0, 0.0, 0.0};
   };
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const std::uint32_t b = m_locate(x[k], y[k]);
+    const std::uint32_t b = m_locate(x[k], y[k], z[k]);
     if (b != run_bin) {
       flush();
       run_bin = b;
@@ -176,10 +194,10 @@ double PeriodicBox::collisionCellTemperature() const {
 double PeriodicBox::collisionCellSonineA2() const {
   collisionCellTemperature();  // fills m_moments with each bin's sums
   const auto& p = m_phase->parcels();
-  const auto x = p.x(), y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  const auto x = p.x(), y = p.y(), z = p.z(), u = p.u(), v = p.v(), w = p.w();
   double m2 = 0.0, m4 = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const BinMoments& m = m_moments[m_locate(x[k], y[k])];
+    const BinMoments& m = m_moments[m_locate(x[k], y[k], z[k])];
     const double cu = u[k] - m.su / m.n, cv = v[k] - m.sv / m.n, cw = w[k] - m.sw / m.n;
     const double c2 = cu * cu + cv * cv + cw * cw;
     m2 += c2;
@@ -195,6 +213,19 @@ double PeriodicBox::solidsFraction() const {
   const auto& pp = m_phase->particles();
   return static_cast<double>(m_phase->parcels().size()) * pp.real_per_parcel * pp.volume() /
          (grid.width * grid.height * grid.depth);
+}
+
+double PeriodicBox::faceNumberDensity() const {
+  const auto& grid = m_phase->grid();
+  const auto& pp = m_phase->particles();
+  return static_cast<double>(m_phase->parcels().size()) * pp.real_per_parcel /
+         (grid.width * grid.height * (grid.depth - pp.diameter));
+}
+
+double PeriodicBox::depthTemperature() const {
+  double s2 = 0.0;
+  for (const double w : m_phase->parcels().w()) s2 += w * w;
+  return s2 / static_cast<double>(m_phase->parcels().size());
 }
 
 double PeriodicBox::theoryCollisionsPerParticle() const {
