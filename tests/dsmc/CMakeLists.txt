@@ -1,7 +1,7 @@
 # dsmc tests: unit, contract (every scheme) and verification against kinetic
 # theory. Fast set under label dsmc; longer verification under labels "dsmc;long".
 riser_add_test(dsmc_tests
-  SOURCES test_collisions.cpp test_coupling.cpp test_agglomerate_motion.cpp
+  SOURCES test_collisions.cpp test_coupling.cpp test_agglomerate_motion.cpp test_bond_counting.cpp
   LIBS riser_dsmc GSL::gsl
   LABELS dsmc TIMEOUT 300)
 riser_add_test(dsmc_verification_tests
