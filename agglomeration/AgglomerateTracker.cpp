@@ -88,28 +88,27 @@ void AgglomerateTracker::removeParcel(ParcelId id) {
   // has marked any component it belonged to stale.
 }
 
-void AgglomerateTracker::bond(ParcelId a, ParcelId b) {
-  if (a == b) return;
+bool AgglomerateTracker::bond(ParcelId a, ParcelId b) {
+  if (a == b) return false;
   const Slot sa = slotOf(a);
   const Slot sb = slotOf(b);
   auto& la = m_bonds[sa];
-  if (std::find(la.begin(), la.end(), sb) != la.end()) return;
+  if (std::find(la.begin(), la.end(), sb) != la.end()) return false;
   la.push_back(sb);
   m_bonds[sb].push_back(sa);
   ++m_bond_count;
   if (m_skin_ready) m_watch.emplace_back(std::min(sa, sb), std::max(sa, sb));  // made since the full check
   if (!m_stale) unite(sa, sb);  // a stale structure is rebuilt from the lists anyway
+  return true;
 }
 
-void AgglomerateTracker::recordCollision(ParcelId a, ParcelId b, Outcome outcome) {
-  if (outcome == Outcome::Agglomerate) {
-    bond(a, b);
-    return;
-  }
+BondChange AgglomerateTracker::recordCollision(ParcelId a, ParcelId b, Outcome outcome) {
+  if (outcome == Outcome::Agglomerate) return bond(a, b) ? BondChange::NewBond : BondChange::BondedRecollision;
   addParcel(a);
   addParcel(b);
   release(a);  // rebounded: both parcels leave their agglomerates
   release(b);
+  return BondChange::Released;
 }
 
 void AgglomerateTracker::unite(Slot a, Slot b) const {

@@ -67,6 +67,16 @@ struct AgglomerateBody {
 AgglomerateBody fractalBody(const TrackingParams& params, double primary_diameter, double primary_mass,
                             std::size_t n);
 
+/// What one accepted collision did to the bond graph (recordCollision). Bonded parcels drift
+/// to slightly different gas velocities and collide again with a tiny normal speed, which a
+/// rule sticks; that re-collision is no agglomerating collision, as the bond exists already
+/// (issue #18 item 6).
+enum class BondChange : std::uint8_t {
+  Released,           ///< rebounded: both parcels' bonds are broken
+  NewBond,            ///< stuck, and the pair held no direct bond: the bond was made
+  BondedRecollision,  ///< stuck, and the pair held a direct bond already: nothing changed
+};
+
 /// Bond graph of parcels with union-find membership.
 class AgglomerateTracker {
  public:
@@ -74,10 +84,13 @@ class AgglomerateTracker {
   void addParcel(ParcelId id);
   /// The parcel leaves the domain: its bonds break and it is forgotten.
   void removeParcel(ParcelId id);
-  /// One accepted collision: bond() if it agglomerated, release() both parcels if it rebounded.
-  void recordCollision(ParcelId a, ParcelId b, Outcome outcome);
-  /// Records the bond a-b; duplicate bonds are ignored.
-  void bond(ParcelId a, ParcelId b);
+  /// One accepted collision: bond() if it agglomerated, release() both parcels if it
+  /// rebounded; says which of the three it was. A new bond may join two agglomerates or close
+  /// a loop inside one: telling those apart needs the membership, which a rebound leaves to
+  /// be rebuilt (O(bonds)), so it is not done per collision.
+  BondChange recordCollision(ParcelId a, ParcelId b, Outcome outcome);
+  /// Records the bond a-b; returns false, changing nothing, when it exists already or a == b.
+  bool bond(ParcelId a, ParcelId b);
   /// Checkpoint: the bond list (datasets a, b of `group`); restore() bonds them again, in order.
   void save(hid_t group) const;
   void restore(hid_t group);

@@ -98,6 +98,57 @@ nlohmann::json gasConvergenceJson(const gas::ConvergenceMonitor& m) {
   return j;
 }
 
+/// Part `part` of the run's `collisions`, or null when there were none.
+nlohmann::json fractionOf(std::uint64_t part, std::uint64_t collisions) {
+  if (collisions == 0) return nullptr;
+  return static_cast<double>(part) / static_cast<double>(collisions);
+}
+
+/// Why a run has no count of new bonds: DSMC without the bond graph.
+constexpr const char* BONDS_NOT_COUNTED =
+    "no bond graph (agglomeration.tracking.enabled: false), so a sticking collision cannot be told to make "
+    "a new bond or to stick a bonded pair again; sticking_fraction counts both";
+
+/// The collisions since the start of the run, with the sticking ones split into new bonds and
+/// re-collisions of bonded pairs (issue #18 item 6). agglomerating_fraction is new bonds per
+/// collision; it is null, not zero, where the split is not counted. From the particle phase's
+/// counters, so a failed run reports them too.
+void collisionJson(const particles::CollisionCounts& t, nlohmann::json& j) {
+  j["collisions"] = t.total_collisions;
+  j["sticking_collisions"] = t.total_sticking;
+  j["sticking_fraction"] = fractionOf(t.total_sticking, t.total_collisions);
+  j["bonds_counted"] = t.bonds_counted;
+  if (t.bonds_counted) {
+    j["new_bond_collisions"] = t.total_new_bonds;
+    j["bonded_recollisions"] = t.total_bonded_recollisions;
+    j["agglomerating_fraction"] = fractionOf(t.total_new_bonds, t.total_collisions);
+    j["bonded_recollision_fraction"] = fractionOf(t.total_bonded_recollisions, t.total_collisions);
+  } else {
+    for (const char* key :
+         {"new_bond_collisions", "bonded_recollisions", "agglomerating_fraction", "bonded_recollision_fraction"})
+      j[key] = nullptr;
+    j["bonds_not_counted"] = BONDS_NOT_COUNTED;
+  }
+}
+
+/// The same for run.log.
+std::string collisionText(const particles::CollisionCounts& t) {
+  const auto share = [&](std::uint64_t part) {
+    const double n = static_cast<double>(t.total_collisions);
+    return t.total_collisions ? fmt::format("{:.4g}", static_cast<double>(part) / n) : std::string("-");
+  };
+  if (!t.bonds_counted) {
+    return fmt::format("{} collisions, {} sticking ({}); new bonds and re-collisions of bonded pairs not counted "
+                       "apart: {}",
+                       t.total_collisions, t.total_sticking, share(t.total_sticking), BONDS_NOT_COUNTED);
+  }
+  return fmt::format(
+      "{} collisions: {} new bonds (agglomerating fraction {}), {} re-collisions of bonded pairs ({}); "
+      "{} sticking in all",
+      t.total_collisions, t.total_new_bonds, share(t.total_new_bonds), t.total_bonded_recollisions,
+      share(t.total_bonded_recollisions), t.total_sticking);
+}
+
 nlohmann::json summaryJson(const Case& c, const CaseEstimates& d, const RunTotals& t, const Simulation& sim,
                            const std::string& status) {
   const auto& b = sim.balance();
@@ -116,9 +167,7 @@ nlohmann::json summaryJson(const Case& c, const CaseEstimates& d, const RunTotal
   j["parcels_exited"] = b.exited_top + b.exited_bottom;
   j["particle_balance_error"] =
       static_cast<double>(b.expectedResident()) - static_cast<double>(sim.parcels().size());
-  j["collisions"] = t.collisions;
-  j["agglomerating_collisions"] = t.agglomerating;
-  j["agglomerating_fraction"] = t.collisions ? static_cast<double>(t.agglomerating) / t.collisions : 0.0;
+  collisionJson(sim.particles().counters(), j);
   j["mean_solids_fraction"] = t.mean_solids_fraction;
   j["gas_convergence"] = gasConvergenceJson(sim.gasConvergence());
   j["wall_time_by_part_s"] = wallTimeJson(t.times, sim);
@@ -199,9 +248,8 @@ int commandRun(const RunOptions& options) {
   core::writeFileAtomically(dir / "summary.json",
                             summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
   log->info(
-      "{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {} collisions ({} agglomerating)",
-      status, totals.simulated_time, totals.wall_time, totals.parcel_steps_per_second, totals.collisions,
-      totals.agglomerating);
+      "{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {}", status, totals.simulated_time,
+      totals.wall_time, totals.parcel_steps_per_second, collisionText(sim.particles().counters()));
   log->info("{}", wallTimeText(totals.times, sim));
   if (const std::string s = sim.gasConvergence().summary(); !s.empty()) log->warn("{}", s);
   if (status != "completed") {

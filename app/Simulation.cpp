@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,6 +30,12 @@ std::vector<double> snapshotTimes(long first, long last, long every, double dt) 
 }
 
 /// The columns of a parcel snapshot (docs/output-format.md), as writeParcels() fills them.
+/// The outputs that split the sticking collisions (agglomerating_collisions, its name before
+/// issue #18 item 6) into new bonds and re-collisions of bonded pairs, where the path counts
+/// them (particles::CollisionCounts::bonds_counted).
+constexpr const char* NEW_BONDS = "new_bond_collisions";
+constexpr const char* RECOLLISIONS = "bonded_recollisions";
+
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
     {"x", "m"},   {"y", "m"},           {"u", "m/s"},
     {"v", "m/s"}, {"w", "m/s"},         {"diameter", "m"},
@@ -138,6 +146,12 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
                                                         {"granular_temperature_subcell", "m^2/s^2"}}) {
     out.addField(name, units);
   }
+  if (m_particles->counters().bonds_counted) {
+    for (const char* name : {NEW_BONDS, RECOLLISIONS}) {
+      out.addSeries(name, "count");
+      out.addField(name, "count");
+    }
+  }
 }
 
 void Simulation::writeSeries(core::RunOutput& out) {
@@ -146,13 +160,13 @@ void Simulation::writeSeries(core::RunOutput& out) {
   const agglomeration::AgglomerateStatistics a = agglomerateStatistics(m_particles->agglomerateLabels());
   // Every gas step since the last sample, not only the sampled one (gas::ConvergenceMonitor).
   const gas::ConvergenceInterval gas_steps = m_gas->convergence().takeInterval();
-  out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles->parcels().size())},
+  std::map<std::string, double> values{{"parcels", static_cast<double>(m_particles->parcels().size())},
                             {"injected", static_cast<double>(b.injected)},
                             {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
                             {"mass_in", b.mass_in},
                             {"mass_out", b.mass_out},
                             {"collisions", static_cast<double>(c.total_collisions)},
-                            {"agglomerating_collisions", static_cast<double>(c.total_agglomerating)},
+                            {"agglomerating_collisions", static_cast<double>(c.total_sticking)},
                             {"kinetic_energy", m_particles->kineticEnergy()},
                             {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
                             {"gas_residual", m_last_gas.residual},
@@ -162,7 +176,12 @@ void Simulation::writeSeries(core::RunOutput& out) {
                             {"agglomerated_fraction", a.fraction},
                             {"agglomerates", a.count},
                             {"largest_agglomerate", a.largest},
-                            {"mean_agglomerate_size", a.mean_size}});
+                            {"mean_agglomerate_size", a.mean_size}};
+  if (c.bonds_counted) {
+    values[NEW_BONDS] = static_cast<double>(c.total_new_bonds);
+    values[RECOLLISIONS] = static_cast<double>(c.total_bonded_recollisions);
+  }
+  out.appendSeries(m_time, values);
 }
 
 void Simulation::writeFields(core::RunOutput& out) {
@@ -170,16 +189,17 @@ void Simulation::writeFields(core::RunOutput& out) {
   const particles::CellMoments moments = particles::cellMoments(m_particles->parcels(), m_grid);
   const std::vector<double> theta_sub =
       particles::subcellTemperature(m_particles->parcels(), m_particles->binning());
-  std::vector<double> solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells), steps(cells);
+  std::vector<double> solids(cells), gx(cells), gy(cells);
   for (std::size_t c = 0; c < cells; ++c) solids[c] = 1.0 - m_porosity[c];
   m_gas->cellVelocity(gx, gy);
-  const auto& counters = m_particles->counters();
-  for (std::size_t c = 0; c < cells; ++c) {
-    coll[c] = static_cast<double>(counters.collisions[c]);
-    aggl[c] = static_cast<double>(counters.agglomerating[c]);
-    steps[c] = static_cast<double>(counters.parcel_steps[c]);
-  }
-  out.appendFields(m_time, {{"solids_fraction", solids},
+  const particles::CollisionCounts counters = m_particles->counters();
+  const auto asDouble = [](std::span<const std::uint64_t> counts) {
+    return std::vector<double>(counts.begin(), counts.end());
+  };
+  const std::vector<double> coll = asDouble(counters.collisions), sticking = asDouble(counters.sticking),
+                            steps = asDouble(counters.parcel_steps), new_bonds = asDouble(counters.new_bonds),
+                            recollisions = asDouble(counters.bonded_recollisions);
+  std::map<std::string, std::span<const double>> fields{{"solids_fraction", solids},
                             {"gas_velocity_x", gx},
                             {"gas_velocity_y", gy},
                             {"pressure", m_gas->view().pressure},
@@ -192,9 +212,14 @@ void Simulation::writeFields(core::RunOutput& out) {
                             {"solids_velocity_var_z", moments.variance[2]},
                             {"granular_temperature", moments.temperature},
                             {"collisions", coll},
-                            {"agglomerating_collisions", aggl},
+                            {"agglomerating_collisions", sticking},
                             {"parcel_steps", steps},
-                            {"granular_temperature_subcell", theta_sub}});
+                            {"granular_temperature_subcell", theta_sub}};
+  if (counters.bonds_counted) {
+    fields[NEW_BONDS] = new_bonds;
+    fields[RECOLLISIONS] = recollisions;
+  }
+  out.appendFields(m_time, fields);
   m_particles->resetCounters();
   double mean_solids = 0.0;
   for (double s : solids) mean_solids += s;
@@ -273,7 +298,6 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   t.particle_steps = m_particles->stepIndex();
   t.parcel_steps = m_parcel_steps;
   t.collisions = m_particles->counters().total_collisions;
-  t.agglomerating = m_particles->counters().total_agglomerating;
   const std::size_t half = m_solids_fraction_samples.size() / 2;
   double sum = 0.0;
   for (std::size_t k = half; k < m_solids_fraction_samples.size(); ++k) sum += m_solids_fraction_samples[k];

@@ -415,7 +415,9 @@ const std::vector<std::string> HEADLINE = {
     "post.agglomerates.r_over_d_0.475_noise_mean_time_fraction",
     "post.agglomerates.r_over_d_0.025_excess_mean_time_fraction",
     "post.agglomerates.r_over_d_0.475_excess_mean_time_fraction", "theta_centre", "theta_wall",
-    "collision_ratio_dsmc_kt", "collision_ratio_dsmc_kt_subcell", "run.agglomerating_fraction",
+    "collision_ratio_dsmc_kt", "collision_ratio_dsmc_kt_subcell",
+    // new bonds per collision, and the sticking collisions that only touched a bonded pair again
+    "run.agglomerating_fraction", "run.bonded_recollision_fraction", "run.sticking_fraction",
     "post.agglomerates.agglomeration_rate", "run.bond_number", "run.agglomerate_number", "run.wall_time_s"};
 
 /// Columns computed from others: granular temperature at the centre and wall probes
@@ -449,6 +451,24 @@ void upgradeAgglomerateNumber(std::map<std::string, double>& row) {
   ag->second = agglomeration::agglomerateNumber(v->second, ut->second * ut->second);  // seed 004 Eq. (16)
 }
 
+namespace {
+
+/// A run written before issue #18 item 6 counted every sticking collision as agglomerating,
+/// re-collisions of bonded pairs included; its summary.json has agglomerating_collisions and no
+/// new_bond_collisions. Its counts are sticking counts, and its new bonds are unknown.
+void upgradeCollisionCounts(std::map<std::string, double>& row) {
+  const auto old = row.find("run.agglomerating_collisions");
+  if (old == row.end() || row.count("run.new_bond_collisions")) return;
+  row["run.sticking_collisions"] = old->second;
+  row.erase(old);
+  if (const auto f = row.find("run.agglomerating_fraction"); f != row.end()) {
+    row["run.sticking_fraction"] = f->second;
+    row.erase(f);
+  }
+}
+
+}  // namespace
+
 void writeSweepTable(const SweepSpec& spec) {
   const json manifest = readManifest(spec.output);
   std::vector<std::map<std::string, double>> rows;
@@ -458,6 +478,7 @@ void writeSweepTable(const SweepSpec& spec) {
     const fs::path dir = spec.output / c.name;
     flattenNumbers(readJson(dir / "summary.json"), "run", row);
     upgradeAgglomerateNumber(row);
+    upgradeCollisionCounts(row);
     flattenNumbers(readJson(dir / "post" / "summary.json"), "post", row);
     addDerivedColumns(row);
     for (const auto& [k, v] : row) {

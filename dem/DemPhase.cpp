@@ -30,7 +30,6 @@ DemPhase::DemPhase(DemPhaseSetup setup)
       m_binning{&m_grid, setup.subcells_x, setup.subcells_y},
       m_seed(setup.seed) {
   m_exchange.resize(m_grid.cells());
-  m_no_agglomerating.assign(m_grid.cells(), 0);
 }
 
 void DemPhase::advance(const gas::GasFieldView& gas, double dt_gas) {
@@ -161,7 +160,19 @@ double DemPhase::kineticEnergy() const {
 
 particles::CollisionCounts DemPhase::counters() const {
   const dem::DemCounters& c = m_phase.counters();
-  return {c.collisions, m_no_agglomerating, c.parcel_steps, c.total_collisions, 0};
+  // A DEM contact sticks when it makes a bond or touches a bonded pair again.
+  m_sticking.resize(c.collisions.size());
+  for (std::size_t k = 0; k < m_sticking.size(); ++k) m_sticking[k] = c.new_bonds[k] + c.bonded_recollisions[k];
+  return {c.collisions,
+          m_sticking,
+          c.new_bonds,
+          c.bonded_recollisions,
+          c.parcel_steps,
+          c.total_collisions,
+          c.total_new_bonds + c.total_bonded_recollisions,
+          c.total_new_bonds,
+          c.total_bonded_recollisions,
+          true};
 }
 
 std::vector<std::int64_t> DemPhase::agglomerateLabels() const {

@@ -29,15 +29,12 @@ PairProperties particlePair(double m_i, double m_j, double r_i, double r_j) {
 }  // namespace
 
 void DemCounters::resize(std::size_t cells) {
-  collisions.assign(cells, 0);
-  contact_steps.assign(cells, 0);
-  parcel_steps.assign(cells, 0);
+  for (auto* v : {&collisions, &new_bonds, &bonded_recollisions, &contact_steps, &parcel_steps}) v->assign(cells, 0);
 }
 
 void DemCounters::reset() {
-  std::fill(collisions.begin(), collisions.end(), 0);
-  std::fill(contact_steps.begin(), contact_steps.end(), 0);
-  std::fill(parcel_steps.begin(), parcel_steps.end(), 0);
+  for (auto* v : {&collisions, &new_bonds, &bonded_recollisions, &contact_steps, &parcel_steps})
+    std::fill(v->begin(), v->end(), 0);
 }
 
 std::size_t Agglomerates::multiplets() const {
@@ -339,6 +336,13 @@ void DemStep::applyContacts(bool count) {
     if (c.fresh) {
       ++m_counters.collisions[cell];
       ++m_counters.total_collisions;
+      if (c.was_bond) {
+        ++m_counters.bonded_recollisions[cell];
+        ++m_counters.total_bonded_recollisions;
+      } else if (c.bonded) {
+        ++m_counters.new_bonds[cell];
+        ++m_counters.total_new_bonds;
+      }
     }
   }
 }
@@ -402,6 +406,8 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   c.j = j;
   c.touching = touching;
   c.bonded = bonded;
+  c.collided = touching || (prev && prev->collided);
+  c.was_bond = prev && prev->collided && prev->bonded;
   Vec3 f = Vec3::Zero();
   if (touching) {
     const Vec3 vi(m_parcels.u()[i], m_parcels.v()[i], m_parcels.w()[i]);
@@ -552,7 +558,7 @@ void DemStep::save(hid_t group) const {
   for (std::size_t k = 0; k < n; ++k) {
     const Contact& c = m_contacts[k];
     a[k] = c.a, b[k] = c.b, i[k] = c.i, j[k] = c.j;
-    flags[k] = (c.touching ? 1u : 0u) | (c.bonded ? 2u : 0u) | (c.fresh ? 4u : 0u);
+    flags[k] = (c.touching ? 1u : 0u) | (c.bonded ? 2u : 0u) | (c.fresh ? 4u : 0u) | (c.collided ? 8u : 0u);
     for (int d = 0; d < 3; ++d) xi[3 * k + d] = c.xi[d], force[3 * k + d] = c.force[d], torque[3 * k + d] = c.torque[d];
   }
   const h5::Handle contacts = h5::group(group, "contacts");
@@ -563,9 +569,13 @@ void DemStep::save(hid_t group) const {
   h5::writeArray(contacts.id(), "torque", torque, {n, 3}, "N");
   const h5::Handle counters = h5::group(group, "counters");
   h5::writeCounts(counters.id(), "collisions", m_counters.collisions);
+  h5::writeCounts(counters.id(), "new_bonds", m_counters.new_bonds);
+  h5::writeCounts(counters.id(), "bonded_recollisions", m_counters.bonded_recollisions);
   h5::writeCounts(counters.id(), "contact_steps", m_counters.contact_steps);
   h5::writeCounts(counters.id(), "parcel_steps", m_counters.parcel_steps);
   h5::setCount(counters.id(), "total_collisions", m_counters.total_collisions);
+  h5::setCount(counters.id(), "total_new_bonds", m_counters.total_new_bonds);
+  h5::setCount(counters.id(), "total_bonded_recollisions", m_counters.total_bonded_recollisions);
   h5::setCount(counters.id(), "total_wall_collisions", m_counters.total_wall_collisions);
   h5::setCount(counters.id(), "total_contact_steps", m_counters.total_contact_steps);
   m_balance.save(group);
@@ -592,16 +602,26 @@ void DemStep::restore(hid_t group) {
     Contact& c = m_contacts[k];
     c.a = a[k], c.b = b[k];
     c.i = static_cast<std::uint32_t>(i[k]), c.j = static_cast<std::uint32_t>(j[k]);
-    c.touching = flags[k] & 1u, c.bonded = flags[k] & 2u, c.fresh = flags[k] & 4u;
+    c.touching = flags[k] & 1u, c.bonded = flags[k] & 2u, c.fresh = flags[k] & 4u, c.collided = flags[k] & 8u;
     for (int d = 0; d < 3; ++d) c.xi[d] = xi[3 * k + d], c.force[d] = force[3 * k + d], c.torque[d] = torque[3 * k + d];
   }
   const h5::Handle counters = h5::openGroup(group, "counters");
+  if (!h5::exists(counters.id(), "new_bonds")) {
+    // Nor do its contacts say which pairs had touched (Contact::collided): both are needed.
+    throw std::runtime_error(
+        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart (issue #18 "
+        "item 6): its counters cannot be continued; continue it with the riser that wrote it, or start again");
+  }
   m_counters.collisions = h5::readCounts(counters.id(), "collisions");
+  m_counters.new_bonds = h5::readCounts(counters.id(), "new_bonds");
+  m_counters.bonded_recollisions = h5::readCounts(counters.id(), "bonded_recollisions");
   m_counters.contact_steps = h5::readCounts(counters.id(), "contact_steps");
   m_counters.parcel_steps = h5::readCounts(counters.id(), "parcel_steps");
   if (m_counters.collisions.size() != m_setup.grid.cells())
     throw std::runtime_error("checkpoint of another grid (DEM counters)");
   m_counters.total_collisions = h5::countAttribute(counters.id(), "total_collisions");
+  m_counters.total_new_bonds = h5::countAttribute(counters.id(), "total_new_bonds");
+  m_counters.total_bonded_recollisions = h5::countAttribute(counters.id(), "total_bonded_recollisions");
   m_counters.total_wall_collisions = h5::countAttribute(counters.id(), "total_wall_collisions");
   m_counters.total_contact_steps = h5::countAttribute(counters.id(), "total_contact_steps");
   m_balance = particles::ParcelBalance::restore(group);

@@ -63,12 +63,18 @@ struct DemParticle {
   double omega_x = 0.0, omega_y = 0.0, omega_z = 0.0;  ///< angular velocity, rad/s
 };
 
-/// Contact counters, shaped like dsmc::CollisionCounters: per gas cell, until reset.
+/// Contact counters, shaped like dsmc::CollisionCounters: per gas cell, until reset. A new
+/// contact within the cohesive range either makes a bond or re-collides a bonded pair, whose
+/// particles stayed within reach since they last touched (issue #18 item 6; Contact::collided).
 struct DemCounters {
-  std::vector<std::uint64_t> collisions;     ///< new particle-particle contacts (cell of the lower id)
-  std::vector<std::uint64_t> contact_steps;  ///< sum over steps of particle contacts in progress
-  std::vector<std::uint64_t> parcel_steps;   ///< sum over steps of the particles in the cell
-  std::uint64_t total_collisions = 0;        ///< since construction (never reset)
+  std::vector<std::uint64_t> collisions;           ///< new particle-particle contacts (cell of the lower id)
+  std::vector<std::uint64_t> new_bonds;            ///< of which made a bond
+  std::vector<std::uint64_t> bonded_recollisions;  ///< of which touched a bonded pair again
+  std::vector<std::uint64_t> contact_steps;        ///< sum over steps of particle contacts in progress
+  std::vector<std::uint64_t> parcel_steps;         ///< sum over steps of the particles in the cell
+  std::uint64_t total_collisions = 0;              ///< since construction (never reset)
+  std::uint64_t total_new_bonds = 0;
+  std::uint64_t total_bonded_recollisions = 0;
   std::uint64_t total_wall_collisions = 0;
   std::uint64_t total_contact_steps = 0;
   void resize(std::size_t cells);
@@ -91,6 +97,12 @@ struct Contact {
   bool touching = false;           ///< mechanical contact (else only within cohesive range)
   bool bonded = false;             ///< within the cohesive range (agglomerate bond)
   bool fresh = false;              ///< touching now but not at the previous step (a collision)
+  /// Has touched since the pair came within reach: a bond, while bonded (a new contact of
+  /// such a pair is a re-collision, not a new bond).
+  bool collided = false;
+  /// The pair was a bond at the previous step (what a fresh contact is counted as; set every
+  /// step from the previous contact, so not saved).
+  bool was_bond = false;
   double force[3] = {0.0, 0.0, 0.0};   ///< on a (contact + cohesion; b gets minus this), N
   double torque[3] = {0.0, 0.0, 0.0};  ///< n x F_t: torque on a and on b per unit radius, N
 };

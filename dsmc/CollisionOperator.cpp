@@ -36,15 +36,12 @@ CollisionParams CollisionParams::fromYaml(const core::Node& node) {
 }
 
 void CollisionCounters::resize(std::size_t cells) {
-  collisions.assign(cells, 0);
-  agglomerating.assign(cells, 0);
-  parcel_steps.assign(cells, 0);
+  for (auto* v : {&collisions, &sticking, &new_bonds, &bonded_recollisions, &parcel_steps}) v->assign(cells, 0);
 }
 
 void CollisionCounters::reset() {
-  std::fill(collisions.begin(), collisions.end(), 0);
-  std::fill(agglomerating.begin(), agglomerating.end(), 0);
-  std::fill(parcel_steps.begin(), parcel_steps.end(), 0);
+  for (auto* v : {&collisions, &sticking, &new_bonds, &bonded_recollisions, &parcel_steps})
+    std::fill(v->begin(), v->end(), 0);
 }
 
 // Carnahan & Starling (1969), the contact value used with seed 000 Eq. (19).
@@ -173,7 +170,7 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
   m_w[b] = pair.v_j.z();
   ++m_collisions;
   const bool agglomerated = outcome == agglomeration::Outcome::Agglomerate;
-  if (agglomerated) ++m_agglomerating;
+  if (agglomerated) ++m_sticking;
   if (m_events) m_events->push_back({m_id[a], m_id[b], agglomerated});
 }
 
@@ -201,7 +198,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
   const std::size_t n_sub = static_cast<std::size_t>(bins.subcellsPerCell());
   const double v_sub = bins.subcellVolume(), v_cell = m_grid->cellVolume();
   double max_load = 0.0;
-  std::uint64_t step_collisions = 0, step_agglomerating = 0, over_bound = 0;
+  std::uint64_t step_collisions = 0, step_sticking = 0, over_bound = 0;
   double missed_events = 0.0;  // diagnostic only: its summation order may vary with threads
   const auto* weight = parcels.weight().data();
   const auto* diameter = parcels.diameter().data();
@@ -214,7 +211,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
   }
   // Each thread takes its own cells (Parcels::cellRange), the same every stage.
 #pragma omp parallel reduction(max : max_load) \
-    reduction(+ : step_collisions, step_agglomerating, over_bound, missed_events)
+    reduction(+ : step_collisions, step_sticking, over_bound, missed_events)
   {
     const auto [first, last] = parcels.cellRange(omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t c = first; c < last; ++c) {
@@ -228,7 +225,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
           solids += core::sphereVolume(diameter[k], weight[k]);
         g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
       }
-      std::uint64_t cell_collisions = 0, cell_agglomerating = 0;
+      std::uint64_t cell_collisions = 0, cell_sticking = 0;
       for (std::size_t s = 0; s < n_sub; ++s) {
         const std::size_t bin = c * n_sub + s;
         const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
@@ -237,7 +234,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
                             m_log_events ? &m_events[c] : nullptr, bounds);
         m_scheme->collideSubcell(sub);
         cell_collisions += sub.m_collisions;
-        cell_agglomerating += sub.m_agglomerating;
+        cell_sticking += sub.m_sticking;
         max_load = std::max(max_load, sub.m_max_load);
         over_bound += sub.m_over_bound;
         missed_events += sub.m_missed_events;
@@ -246,17 +243,25 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
       // written by one core and then another costs a transfer each time.
       if (cell_collisions > 0) {
         m_counters.collisions[c] += cell_collisions;
-        m_counters.agglomerating[c] += cell_agglomerating;
+        m_counters.sticking[c] += cell_sticking;
         step_collisions += cell_collisions;
-        step_agglomerating += cell_agglomerating;
+        step_sticking += cell_sticking;
       }
     }
   }
   m_counters.total_collisions += step_collisions;
-  m_counters.total_agglomerating += step_agglomerating;
+  m_counters.total_sticking += step_sticking;
   m_bound_excess.candidates += over_bound;
   m_bound_excess.missed_events += missed_events;
   warnIfOverloaded(max_load, step);
+}
+
+void CollisionOperator::countBondChanges(std::size_t cell, std::uint64_t new_bonds,
+                                         std::uint64_t bonded_recollisions) {
+  m_counters.new_bonds[cell] += new_bonds;
+  m_counters.bonded_recollisions[cell] += bonded_recollisions;
+  m_counters.total_new_bonds += new_bonds;
+  m_counters.total_bonded_recollisions += bonded_recollisions;
 }
 
 double CollisionOperator::loadLimit() const {
@@ -290,21 +295,36 @@ void CollisionOperator::warnIfOverloaded(double max_load, std::uint64_t step) {
         step, m_scheme->loadName(), max_load, limit, m_warned_steps);
 }
 
+// Checkpoint names: `agglomerating` is the sticking count, under the name it had before new
+// bonds and re-collisions of bonded pairs were counted apart (issue #18 item 6).
 void CollisionCounters::save(hid_t group) const {
   core::h5::writeCounts(group, "collisions", collisions);
-  core::h5::writeCounts(group, "agglomerating", agglomerating);
+  core::h5::writeCounts(group, "agglomerating", sticking);
+  core::h5::writeCounts(group, "new_bonds", new_bonds);
+  core::h5::writeCounts(group, "bonded_recollisions", bonded_recollisions);
   core::h5::writeCounts(group, "parcel_steps", parcel_steps);
   core::h5::setCount(group, "total_collisions", total_collisions);
-  core::h5::setCount(group, "total_agglomerating", total_agglomerating);
+  core::h5::setCount(group, "total_agglomerating", total_sticking);
+  core::h5::setCount(group, "total_new_bonds", total_new_bonds);
+  core::h5::setCount(group, "total_bonded_recollisions", total_bonded_recollisions);
 }
 
 CollisionCounters CollisionCounters::restore(hid_t group, std::size_t cells) {
+  if (!core::h5::exists(group, "new_bonds")) {
+    throw std::runtime_error(
+        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart (issue #18 "
+        "item 6): its counters cannot be continued; continue it with the riser that wrote it, or start again");
+  }
   CollisionCounters c;
   c.collisions = core::h5::readCounts(group, "collisions");
-  c.agglomerating = core::h5::readCounts(group, "agglomerating");
+  c.sticking = core::h5::readCounts(group, "agglomerating");
+  c.new_bonds = core::h5::readCounts(group, "new_bonds");
+  c.bonded_recollisions = core::h5::readCounts(group, "bonded_recollisions");
   c.parcel_steps = core::h5::readCounts(group, "parcel_steps");
   c.total_collisions = core::h5::countAttribute(group, "total_collisions");
-  c.total_agglomerating = core::h5::countAttribute(group, "total_agglomerating");
+  c.total_sticking = core::h5::countAttribute(group, "total_agglomerating");
+  c.total_new_bonds = core::h5::countAttribute(group, "total_new_bonds");
+  c.total_bonded_recollisions = core::h5::countAttribute(group, "total_bonded_recollisions");
   if (c.collisions.size() != cells) throw std::runtime_error("checkpoint of another grid (collision counters)");
   return c;
 }

@@ -37,18 +37,26 @@ struct CollisionParams {
   static CollisionParams fromYaml(const core::Node& collision_section);
 };
 
-/// Per gas cell event counters, accumulated until reset (docs/output-format.md).
+/// Per gas cell event counters, accumulated until reset (docs/output-format.md). A sticking
+/// collision either made a new bond (an agglomerating collision) or stuck a pair that was
+/// bonded already (issue #18 item 6); only the agglomerate tracker can tell, so new_bonds and
+/// bonded_recollisions are filled by DsmcStep when tracking is on and stay zero otherwise.
 struct CollisionCounters {
-  std::vector<std::uint64_t> collisions;      ///< simulated pair events per cell
-  std::vector<std::uint64_t> agglomerating;   ///< of which the rule said Agglomerate
-  std::vector<std::uint64_t> parcel_steps;    ///< sum over steps of the parcels in the cell
-  std::uint64_t total_collisions = 0;         ///< since construction (never reset)
-  std::uint64_t total_agglomerating = 0;
+  std::vector<std::uint64_t> collisions;           ///< simulated pair events per cell
+  std::vector<std::uint64_t> sticking;             ///< of which the rule said Agglomerate
+  std::vector<std::uint64_t> new_bonds;            ///< of which made a new bond (tracking only)
+  std::vector<std::uint64_t> bonded_recollisions;  ///< of which stuck a bonded pair again (tracking only)
+  std::vector<std::uint64_t> parcel_steps;         ///< sum over steps of the parcels in the cell
+  std::uint64_t total_collisions = 0;              ///< since construction (never reset)
+  std::uint64_t total_sticking = 0;
+  std::uint64_t total_new_bonds = 0;
+  std::uint64_t total_bonded_recollisions = 0;
   void resize(std::size_t cells);
   void reset();  ///< zeroes the per-cell arrays (after an output frame)
   /// Checkpoint: the per-cell arrays as datasets and the totals as attributes of `group`.
   void save(hid_t group) const;
-  /// What save() wrote; throws if it was written for a grid of another size than `cells`.
+  /// What save() wrote; throws if it was written for a grid of another size than `cells`, or
+  /// before new bonds and re-collisions were counted apart.
   static CollisionCounters restore(hid_t group, std::size_t cells);
 };
 
@@ -77,6 +85,9 @@ class CollisionOperator {
   void resetCounters() { m_counters.reset(); }
   /// Continues a checkpointed run with its counters (per-cell arrays must have grid.cells() entries).
   void restoreCounters(const CollisionCounters& counters) { m_counters = counters; }
+  /// Adds what the agglomerate tracker made of the sticking events of gas cell `cell` in the
+  /// last collide() (DsmcStep applies them): new bonds and re-collisions of bonded pairs.
+  void countBondChanges(std::size_t cell, std::uint64_t new_bonds, std::uint64_t bonded_recollisions);
   /// Steps in which the load exceeded its warning threshold.
   std::uint64_t warnedSteps() const { return m_warned_steps; }
   /// What the truncation of over-bound candidates cost so far (a diagnostic; see docs/dsmc.md).

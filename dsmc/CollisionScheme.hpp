@@ -101,7 +101,7 @@ class SubcellCollider {
   double m_speed_bound, m_load_limit;
   const agglomeration::CollisionRule& m_rule;
   core::RandomStream m_pairs, m_acceptance, m_geometry;
-  std::uint64_t m_collisions = 0, m_agglomerating = 0, m_over_bound = 0;
+  std::uint64_t m_collisions = 0, m_sticking = 0, m_over_bound = 0;
   double m_max_load = 0.0, m_missed_events = 0.0;
 };
 

@@ -18,7 +18,9 @@ DsmcPhase::DsmcPhase(DsmcStepSetup setup, const agglomeration::TrackingParams& t
 
 particles::CollisionCounts DsmcPhase::counters() const {
   const CollisionCounters& c = m_step.collisions().counters();
-  return {c.collisions, c.agglomerating, c.parcel_steps, c.total_collisions, c.total_agglomerating};
+  return {c.collisions,       c.sticking,        c.new_bonds,       c.bonded_recollisions,
+          c.parcel_steps,     c.total_collisions, c.total_sticking, c.total_new_bonds,
+          c.total_bonded_recollisions, m_tracker != nullptr};
 }
 
 std::vector<std::int64_t> DsmcPhase::agglomerateLabels() const {

@@ -88,6 +88,21 @@ void DsmcStep::breakStretchedBonds() {
   m_tracker->breakBondsLongerThan(id, position, distance2, m_break_distance, m_parcels.tags());
 }
 
+void DsmcStep::recordEvents() {
+  const auto& events = m_collisions.events();
+  for (std::size_t c = 0; c < events.size(); ++c) {
+    std::uint64_t new_bonds = 0, recollisions = 0;
+    for (const auto& e : events[c]) {
+      const agglomeration::BondChange change = m_tracker->recordCollision(
+          static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
+          e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
+      new_bonds += change == agglomeration::BondChange::NewBond;
+      recollisions += change == agglomeration::BondChange::BondedRecollision;
+    }
+    if (new_bonds + recollisions > 0) m_collisions.countBondChanges(c, new_bonds, recollisions);
+  }
+}
+
 void DsmcStep::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
 
 void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
@@ -99,15 +114,7 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   lap(m_times.sort);
   m_collisions.collide(m_parcels, dt, m_setup.seed, m_step);
   lap(m_times.collide);
-  if (m_tracker) {
-    for (const auto& cell : m_collisions.events()) {
-      for (const auto& e : cell) {
-        m_tracker->recordCollision(
-            static_cast<agglomeration::ParcelId>(e.a), static_cast<agglomeration::ParcelId>(e.b),
-            e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
-      }
-    }
-  }
+  if (m_tracker) recordEvents();
   lap(m_times.bonds);
   std::span<const double> extra;
   if (m_cohesive) {

@@ -152,6 +152,10 @@ class DsmcStep {
 
   /// Breaks the tracked bonds longer than m_break_distance (minimum image across periodic sides).
   void breakStretchedBonds();
+  /// Applies the last collide()'s events to the tracker, serially in cell order (so the bond
+  /// graph does not depend on the thread count), and counts per cell the new bonds and the
+  /// re-collisions of bonded pairs among them.
+  void recordEvents();
 };
 
 }  // namespace riser::dsmc

@@ -248,13 +248,13 @@ VerificationResult agglomerationFraction(core::Config& cfg) {
   }
   const double theta = theta_sum / static_cast<double>(replicas);
   const auto events = box.phase().collisions().counters().total_collisions;
-  const auto sticking = box.phase().collisions().counters().total_agglomerating;
+  const auto sticking = box.phase().collisions().counters().total_sticking;
   const double measured = static_cast<double>(sticking) / static_cast<double>(events);
   const double theory = 1.0 - std::exp(-v_cr * v_cr / (4.0 * theta));
   VerificationResult res{
       "agglomeration_fraction", measured, theory, std::abs(measured - theory), tol, false, {}, {}, {}};
   res.description = fmt::format(
-      "agglomerating fraction of first-step collisions, v_cr = {:.4g} m/s (seed 000 Eq. "
+      "sticking fraction of first-step collisions, v_cr = {:.4g} m/s (seed 000 Eq. "
       "14), v_cr/sqrt(theta) = {:.4g}; {} events, binomial sd {:.4f} (absolute error)",
       v_cr, v_cr / std::sqrt(theta), events,
       std::sqrt(theory * (1.0 - theory) / static_cast<double>(events)));

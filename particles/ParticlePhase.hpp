@@ -19,12 +19,24 @@
 namespace riser::particles {
 
 /// Per gas cell event counters since the last resetCounters(), plus the totals since the start.
+/// A sticking collision is either a new bond (an agglomerating collision) or a re-collision
+/// of a pair bonded already, which sticks again without changing the agglomerates (issue #18
+/// item 6): sticking = new_bonds + bonded_recollisions wherever bonds_counted.
 struct CollisionCounts {
-  std::span<const std::uint64_t> collisions;     ///< collisions (DSMC pair events / new DEM contacts)
-  std::span<const std::uint64_t> agglomerating;  ///< of which agglomerating (DEM: none counted)
-  std::span<const std::uint64_t> parcel_steps;   ///< sum over particle steps of the parcels in the cell
+  std::span<const std::uint64_t> collisions;  ///< collisions (DSMC pair events / new DEM contacts)
+  /// of which stuck: DSMC, the outcome rule said Agglomerate; DEM, a new contact within the
+  /// cohesive range
+  std::span<const std::uint64_t> sticking;
+  std::span<const std::uint64_t> new_bonds;            ///< of which made a bond (zero unless bonds_counted)
+  std::span<const std::uint64_t> bonded_recollisions;  ///< of which stuck a bonded pair again (idem)
+  std::span<const std::uint64_t> parcel_steps;         ///< sum over particle steps of the parcels in the cell
   std::uint64_t total_collisions = 0;
-  std::uint64_t total_agglomerating = 0;
+  std::uint64_t total_sticking = 0;
+  std::uint64_t total_new_bonds = 0;
+  std::uint64_t total_bonded_recollisions = 0;
+  /// Whether the path knows the bonds, so that new bonds and re-collisions are counted apart
+  /// (DSMC: agglomeration.tracking.enabled; DEM: always, from its contact list).
+  bool bonds_counted = false;
 };
 
 class ParticlePhase {

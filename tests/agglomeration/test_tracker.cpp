@@ -60,6 +60,28 @@ TEST(AgglomerateTracker, ReboundBreaksTheBondsOfBothColliders) {
   EXPECT_EQ(t.bondCount(), 1u);
 }
 
+// Issue #18 item 6: what a collision did to the bond graph. A sticking collision of a pair
+// that holds a direct bond changes nothing; one of a pair without (two agglomerates, or two
+// members of one not bonded to each other) makes the bond; after a rebound broke it, the
+// pair's next sticking collision makes it again.
+TEST(AgglomerateTracker, RecordCollisionTellsNewBondsFromReCollisions) {
+  AgglomerateTracker t = handBuilt();  // chain 1-2-3, pair 10-11
+  EXPECT_EQ(t.recordCollision(2, 1, Outcome::Agglomerate), BondChange::BondedRecollision);
+  EXPECT_EQ(t.recordCollision(10, 11, Outcome::Agglomerate), BondChange::BondedRecollision);
+  EXPECT_EQ(t.bondCount(), 3u);
+  EXPECT_EQ(t.recordCollision(3, 10, Outcome::Agglomerate), BondChange::NewBond);  // joins two
+  EXPECT_EQ(t.recordCollision(1, 3, Outcome::Agglomerate), BondChange::NewBond);   // closes a loop
+  EXPECT_EQ(t.recordCollision(3, 1, Outcome::Agglomerate), BondChange::BondedRecollision);
+  EXPECT_EQ(t.bondCount(), 5u);
+  EXPECT_EQ(t.agglomerateSize(11), 5u);
+  EXPECT_EQ(t.recordCollision(20, 21, Outcome::Rebound), BondChange::Released);
+  EXPECT_EQ(t.recordCollision(1, 20, Outcome::Rebound), BondChange::Released);  // 1 loses 1-2, 1-3
+  EXPECT_EQ(t.recordCollision(1, 2, Outcome::Agglomerate), BondChange::NewBond);
+  EXPECT_FALSE(t.bond(1, 2));
+  EXPECT_FALSE(t.bond(4, 4));
+  EXPECT_TRUE(t.bond(4, 5));
+}
+
 TEST(AgglomerateTracker, CycleSurvivesLosingOneMember) {
   AgglomerateTracker t;
   t.bond(1, 2);

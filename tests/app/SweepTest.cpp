@@ -105,6 +105,58 @@ TEST(Sweep, TwoByTwoWithTwoJobsAndOneFailingCase) {
   }
   EXPECT_EQ(rows, 4);
   EXPECT_TRUE(fs::exists(dir / "out" / "results.md"));
+  // Issue #18 item 6: new bonds and re-collisions of bonded pairs, in both tables.
+  std::ifstream md(dir / "out" / "results.md");
+  std::string md_header;
+  std::getline(md, md_header);
+  for (const char* column : {"run.agglomerating_fraction", "run.bonded_recollision_fraction", "run.sticking_fraction"}) {
+    EXPECT_NE(header.find(std::string(",") + column + ","), std::string::npos) << column;
+    EXPECT_NE(md_header.find(std::string(" ") + column + " |"), std::string::npos) << column;
+  }
+  for (const char* column : {",run.new_bond_collisions,", ",run.bonded_recollisions,", ",run.sticking_collisions,"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+}
+
+// Issue #18 item 6: a run written before new bonds were counted apart from re-collisions of
+// bonded pairs called every sticking collision agglomerating; the table shows its counts as
+// sticking counts and leaves its new-bond fraction empty, beside a run that has the split.
+TEST(Sweep, TableShowsOldAgglomeratingCountsAsStickingCounts) {
+  const fs::path dir = writeSweep("old_split", "axes:\n  cohesion.hamaker: [1e-19, 1e-18]\n");
+  const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
+  ASSERT_EQ(spec.cases.size(), 2u);
+  nlohmann::json now, before, cases;
+  now = {{"collisions", 1000},          {"sticking_collisions", 900},       {"sticking_fraction", 0.9},
+         {"new_bond_collisions", 100},  {"bonded_recollisions", 800},       {"agglomerating_fraction", 0.1},
+         {"bonded_recollision_fraction", 0.8}};
+  before = {{"collisions", 1000}, {"agglomerating_collisions", 900}, {"agglomerating_fraction", 0.9}};
+  for (const auto& [c, summary] : {std::pair{spec.cases[0], now}, {spec.cases[1], before}}) {
+    fs::create_directories(spec.output / c.name);
+    std::ofstream(spec.output / c.name / "summary.json") << summary.dump();
+    cases["cases"][c.name]["state"] = "done";
+  }
+  std::ofstream(spec.output / "manifest.json") << cases.dump();
+  app::writeSweepTable(spec);
+  std::ifstream csv(spec.output / "results.csv");
+  std::vector<std::vector<std::string>> table;
+  for (std::string line; std::getline(csv, line);) {
+    std::stringstream in(line);
+    table.emplace_back();
+    for (std::string item; std::getline(in, item, ',');) table.back().push_back(item);
+    if (line.back() == ',') table.back().push_back("");
+  }
+  ASSERT_EQ(table.size(), 3u);
+  const auto value = [&](std::size_t row, const std::string& column) {
+    const auto at = std::find(table[0].begin(), table[0].end(), column);
+    EXPECT_NE(at, table[0].end()) << column;
+    return at == table[0].end() ? std::string("?") : table[row].at(static_cast<std::size_t>(at - table[0].begin()));
+  };
+  EXPECT_EQ(value(1, "run.agglomerating_fraction"), "0.1");
+  EXPECT_EQ(value(1, "run.bonded_recollision_fraction"), "0.8");
+  EXPECT_EQ(value(1, "run.sticking_fraction"), "0.9");
+  EXPECT_EQ(value(2, "run.agglomerating_fraction"), "");
+  EXPECT_EQ(value(2, "run.sticking_fraction"), "0.9");
+  EXPECT_EQ(value(2, "run.sticking_collisions"), "900");
+  EXPECT_EQ(std::find(table[0].begin(), table[0].end(), "run.agglomerating_collisions"), table[0].end());
 }
 
 // Issue #18 item 10: results.md shows, beside the criterion's time fraction and frequency at

@@ -100,6 +100,11 @@ TEST(Counting, OneCollisionPerNewContactAndAgglomeratesAreComponents) {
   EXPECT_EQ(dem.touchingContacts(), 2u);
   // The stuck pairs bounce inside the well with e = 0.5 before settling: at least 2 collisions.
   EXPECT_GE(dem.counters().total_collisions, 2u);
+  // Issue #18 item 6: each pair bonds at its first touch (it started within reach, but had
+  // not touched); its bounces inside the well are re-collisions of a bonded pair.
+  EXPECT_EQ(dem.counters().total_new_bonds, 2u);
+  EXPECT_EQ(dem.counters().total_bonded_recollisions, dem.counters().total_collisions - 2);
+  RecordProperty("collisions", std::to_string(dem.counters().total_collisions));
   EXPECT_GT(dem.counters().total_contact_steps, 1000u);
   std::uint64_t per_cell = 0;
   for (auto c : dem.counters().collisions) per_cell += c;

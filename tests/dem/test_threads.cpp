@@ -15,6 +15,7 @@ namespace {
 struct Snapshot {
   std::vector<double> state;  // x, y, u, v, w, omega_x, omega_y, omega_z of every particle
   std::uint64_t collisions = 0, wall_collisions = 0, contact_steps = 0;
+  std::uint64_t bonding = 0;  // new bonds + re-collisions of bonded pairs
   std::size_t contacts = 0;
 };
 
@@ -50,6 +51,7 @@ Snapshot settle(int threads) {
   out.collisions = dem.counters().total_collisions;
   out.wall_collisions = dem.counters().total_wall_collisions;
   out.contact_steps = dem.counters().total_contact_steps;
+  out.bonding = dem.counters().total_new_bonds + dem.counters().total_bonded_recollisions;
   out.contacts = dem.touchingContacts();
   return out;
 }
@@ -68,6 +70,7 @@ TEST(DemThreads, OneAndTwoThreadsAreBitIdentical) {
   EXPECT_EQ(one.collisions, two.collisions);
   EXPECT_EQ(one.wall_collisions, two.wall_collisions);
   EXPECT_EQ(one.contact_steps, two.contact_steps);
+  EXPECT_EQ(one.bonding, 0u);  // no cohesion: collisions make no bonds
   EXPECT_EQ(one.contacts, two.contacts);
   ASSERT_EQ(one.state.size(), two.state.size());
   for (std::size_t k = 0; k < one.state.size(); ++k) ASSERT_EQ(one.state[k], two.state[k]) << "value " << k;

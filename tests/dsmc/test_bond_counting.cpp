@@ -4,15 +4,24 @@
 // Such a re-collision is no agglomerating collision: the bond exists already.
 //  - bonded pairs forced to re-collide every step make no new bond;
 //  - a pair of parcels from two agglomerates, or from one (closing a loop), bonds at its first
-//    sticking collision, counted once; its later collisions are re-collisions.
+//    sticking collision, counted once; its later collisions are re-collisions;
+//  - in a box of random velocities (rebounds, new bonds and re-collisions all happen) the split
+//    is the same on one and two threads, adds up to the sticking count in every cell, and
+//    survives a checkpoint; a checkpoint written before the split is refused by name.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cstdint>
+#include <filesystem>
 #include <numeric>
+#include <string>
 
 #include "agglomeration/AgglomerateTracker.hpp"
 #include "agglomeration/IwadateHorio.hpp"
 #include "core/Config.hpp"
+#include "core/Hdf5.hpp"
+#include "core/Random.hpp"
 #include "dsmc/DsmcStep.hpp"
 #include "gas/GasField.hpp"
 #include "test_util.hpp"
@@ -87,8 +96,11 @@ TEST(BondCounting, ReCollisionsOfBondedPairsMakeNoNewBond) {
   EXPECT_GT(c.total_collisions, 1000u);  // 64 pairs x 200 steps x 0.13
   EXPECT_EQ(box.tracker.bondCount(), 64u);
   // Every collision stuck (g_n << v_cr) and none made a bond: all are re-collisions.
-  EXPECT_EQ(c.total_agglomerating, 0u) << "of " << c.total_collisions << " collisions";
-  EXPECT_EQ(sum(c.agglomerating), 0u);
+  EXPECT_EQ(c.total_sticking, c.total_collisions);
+  EXPECT_EQ(c.total_new_bonds, 0u) << "of " << c.total_collisions << " collisions";
+  EXPECT_EQ(c.total_bonded_recollisions, c.total_collisions);
+  EXPECT_EQ(sum(c.new_bonds), 0u);
+  EXPECT_EQ(sum(c.bonded_recollisions), c.total_collisions);
 }
 
 TEST(BondCounting, ANewBondBetweenOrWithinAgglomeratesIsCountedOnce) {
@@ -120,7 +132,69 @@ TEST(BondCounting, ANewBondBetweenOrWithinAgglomeratesIsCountedOnce) {
   EXPECT_EQ(box.tracker.bondCount(), 6u);
   EXPECT_EQ(box.tracker.agglomerateSize(static_cast<agglomeration::ParcelId>(p0)), 4u);
   // One new bond in each cell, the first collision of the pair; the rest re-collide.
-  EXPECT_EQ(c.agglomerating[joining], 1u) << "of " << c.collisions[joining];
-  EXPECT_EQ(c.agglomerating[closing], 1u) << "of " << c.collisions[closing];
-  EXPECT_EQ(c.total_agglomerating, 2u);
+  for (const std::size_t cell : {joining, closing}) {
+    EXPECT_EQ(c.new_bonds[cell], 1u) << "of " << c.collisions[cell];
+    EXPECT_EQ(c.bonded_recollisions[cell], c.collisions[cell] - 1);
+    EXPECT_EQ(c.sticking[cell], c.collisions[cell]);
+  }
+  EXPECT_EQ(c.total_new_bonds, 2u);
+  EXPECT_EQ(c.total_bonded_recollisions, c.total_collisions - 2);
+}
+
+namespace {
+
+/// 20 parcels per gas cell with velocities of 3 cm/s standard deviation, no drag, 150 steps:
+/// g_n is spread about v_cr = 0.052 m/s, so pairs stick and rebound; a stuck pair moves apart
+/// again when one of its parcels collides with a third, and re-collides.
+dsmc::CollisionCounters randomBox(int threads) {
+  omp_set_num_threads(threads);
+  Box box;
+  core::RandomStream rng(5, core::Stream::Test, 0, 0);
+  for (std::size_t k = 0; k < 20 * box.grid.cells(); ++k)
+    box.step.parcels().add({rng.uniform(0.0, box.grid.width), rng.uniform(0.0, box.grid.height), 0.03 * rng.normal(),
+                            0.03 * rng.normal(), 0.03 * rng.normal(), D, RHO, WEIGHT});
+  for (int s = 0; s < 150; ++s) box.step.step(box.gas.view(), DT);
+  omp_set_num_threads(1);
+  return box.counters();
+}
+
+}  // namespace
+
+TEST(BondCounting, SplitIsThreadIndependentAddsUpAndSurvivesACheckpoint) {
+  const dsmc::CollisionCounters one = randomBox(1), two = randomBox(2);
+  std::printf("%llu collisions: %llu sticking = %llu new bonds + %llu re-collisions of bonded pairs\n",
+              static_cast<unsigned long long>(one.total_collisions), static_cast<unsigned long long>(one.total_sticking),
+              static_cast<unsigned long long>(one.total_new_bonds),
+              static_cast<unsigned long long>(one.total_bonded_recollisions));
+  EXPECT_GT(one.total_new_bonds, 100u);
+  EXPECT_GT(one.total_bonded_recollisions, 10u);
+  EXPECT_GT(one.total_collisions, one.total_sticking);  // some rebound
+  EXPECT_EQ(one.total_sticking, one.total_new_bonds + one.total_bonded_recollisions);
+  for (std::size_t c = 0; c < one.collisions.size(); ++c)
+    EXPECT_EQ(one.sticking[c], one.new_bonds[c] + one.bonded_recollisions[c]) << "cell " << c;
+  EXPECT_EQ(one.new_bonds, two.new_bonds);
+  EXPECT_EQ(one.bonded_recollisions, two.bonded_recollisions);
+  EXPECT_EQ(one.total_new_bonds, two.total_new_bonds);
+  EXPECT_EQ(one.total_bonded_recollisions, two.total_bonded_recollisions);
+
+  const std::string path = (std::filesystem::temp_directory_path() / "riser_bond_counters.h5").string();
+  {
+    core::h5::File f(path, core::h5::Mode::Create);
+    one.save(core::h5::group(f.id(), "counters").id());
+    core::h5::writeCounts(core::h5::group(f.id(), "before_the_split").id(), "collisions", one.collisions);
+  }
+  core::h5::File f(path, core::h5::Mode::Read);
+  const auto back = dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "counters").id(), one.collisions.size());
+  EXPECT_EQ(back.sticking, one.sticking);
+  EXPECT_EQ(back.new_bonds, one.new_bonds);
+  EXPECT_EQ(back.bonded_recollisions, one.bonded_recollisions);
+  EXPECT_EQ(back.total_sticking, one.total_sticking);
+  EXPECT_EQ(back.total_new_bonds, one.total_new_bonds);
+  EXPECT_EQ(back.total_bonded_recollisions, one.total_bonded_recollisions);
+  try {
+    dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "before_the_split").id(), one.collisions.size());
+    ADD_FAILURE() << "a checkpoint without new_bonds was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("re-collisions of bonded pairs"), std::string::npos) << e.what();
+  }
 }
