@@ -4,7 +4,7 @@
 # statistics over the last 6 s. Every value is Table 1's unless a comment says otherwise.
 # Time steps: 1e-4 s for gas and particles instead of Table 1's 1e-5 s and 1e-7 s. The
 # independence study (docs/validation.md, scripts/independence_study.py) found the collision
-# frequency, the agglomerating fraction and the profiles unchanged within their statistical
+# frequency, the sticking fraction and the profiles unchanged within their statistical
 # error from 1e-7 to 1e-4 s (the drag step is exact for dt >> tau_p = 6 us), which makes
 # the 10 s run 1e5 steps of ~3e5 parcels instead of 1e8. Table 1's steps: --set
 # gas.time_step=1e-5s --set particles.time_step=1e-7s. `riser config` prints the cost.

@@ -102,7 +102,7 @@ def window_stats(d, t0, t1):
     c = s["collisions"]
     return {
         "collisions": r["collisions"],
-        "agglomerating_fraction": r["agglomerating_fraction"],
+        "sticking_fraction": r["sticking_fraction"],
         "dsmc_rate": c["dsmc_rate_per_particle"],
         "kt_rate_cell": c["kt_rate_per_particle"],
         "kt_rate_subcell": c.get("kt_rate_per_particle_subcell", math.nan),
@@ -121,6 +121,8 @@ def profile_stats(h, t0, t1):
     i0 = np.searchsorted(t, t0 + 1e-12) - 1
     i1 = np.nonzero((t > t0) & (t <= t1 + 1e-12))[0][-1]
     n_col = ts["collisions"][i1] - ts["collisions"][i0]
+    # agglomerating_collisions counts every sticking collision, re-collisions of bonded pairs
+    # included (docs/output-format.md, issue #18 item 6): a sticking fraction.
     n_agg = ts["agglomerating_collisions"][i1] - ts["agglomerating_collisions"][i0]
     ft = f["time"][:]
     fs = (ft > t0) & (ft <= t1 + 1e-12)
@@ -132,7 +134,7 @@ def profile_stats(h, t0, t1):
     c = slice(nx // 2 - 1, nx // 2 + 1)
     return {
         "collisions": int(n_col),
-        "agglomerating_fraction": n_agg / n_col if n_col else math.nan,
+        "sticking_fraction": n_agg / n_col if n_col else math.nan,
         "wall_over_centre": 0.5 * (eps[mid, 0].mean() + eps[mid, -1].mean()) / eps[mid, c].mean(),
         "theta_subcell_mean": float(np.nanmean(theta[mid])),
         "axial_velocity_wall": float(0.5 * (vy[mid, 0].mean() + vy[mid, -1].mean())),
@@ -141,7 +143,7 @@ def profile_stats(h, t0, t1):
 
 
 BATCHES = 6  # sub-windows of a fresh run, for batch-mean standard errors
-BATCHED = ("agglomerating_fraction", "wall_over_centre", "axial_velocity_wall", "axial_velocity_centre")
+BATCHED = ("sticking_fraction", "wall_over_centre", "axial_velocity_wall", "axial_velocity_centre")
 
 
 def batch_errors(d, t0, t1):
@@ -180,7 +182,7 @@ def figure_gas_step(args, rows):
     import matplotlib.pyplot as plt
     dt = [float(l.split("=")[-1]) for l, _ in rows]
     fig, ax = plt.subplots(1, 4, figsize=(15, 3.6))
-    titles = {"agglomerating_fraction": "agglomerating fraction", "wall_over_centre": "ε_s wall / centre",
+    titles = {"sticking_fraction": "sticking fraction", "wall_over_centre": "ε_s wall / centre",
               "axial_velocity_wall": "v_s wall [m/s]", "axial_velocity_centre": "v_s centre [m/s]"}
     for a, k in zip(ax, BATCHED):
         a.errorbar(dt, [r[k] for _, r in rows], [r[k + "_se"] for _, r in rows], fmt="o-", capsize=3)
@@ -198,7 +200,7 @@ def figure(args, rows):
     dts = [r for l, r in rows if l.endswith("2x2")]
     dt = [1e-4, 1e-5, 1e-6, 1e-7][:len(dts)]
     fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
-    # Error bars: Poisson on the collision count, binomial on the agglomerating fraction.
+    # Error bars: Poisson on the collision count, binomial on the sticking fraction.
     ax[0].errorbar(dt, [r["dsmc_rate"] for r in dts], [r["dsmc_rate"] / math.sqrt(r["collisions"]) for r in dts],
                    fmt="o-", capsize=3, label="DSMC (±1σ Poisson)")
     ax[0].plot(dt, [r["kt_rate_subcell"] for r in dts], "s--", label="kinetic theory, sub-cell θ")
@@ -206,9 +208,9 @@ def figure(args, rows):
     ax[0].set(xscale="log", xlabel="particle time step [s]", ylabel="collisions per particle per s",
               title="collision frequency (2x2 sub-cells)")
     ax[0].legend()
-    ax[1].errorbar(dt, [r["agglomerating_fraction"] for r in dts],
-                   [math.sqrt(r["agglomerating_fraction"] * (1 - r["agglomerating_fraction"]) / r["collisions"])
-                    for r in dts], fmt="o-", capsize=3, label="agglomerating fraction (±1σ)")
+    ax[1].errorbar(dt, [r["sticking_fraction"] for r in dts],
+                   [math.sqrt(r["sticking_fraction"] * (1 - r["sticking_fraction"]) / r["collisions"])
+                    for r in dts], fmt="o-", capsize=3, label="sticking fraction (±1σ)")
     ax[1].plot(dt, [r["wall_over_centre"] for r in dts], "s-", label="ε_s wall / centre")
     ax[1].set(xscale="log", xlabel="particle time step [s]", title="outcome and profile")
     ax[1].legend()
