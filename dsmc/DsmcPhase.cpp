@@ -1,7 +1,10 @@
 #include "dsmc/DsmcPhase.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
+#include "core/Config.hpp"
 #include "core/Hdf5.hpp"
 
 namespace riser::dsmc {
@@ -44,8 +47,17 @@ void DsmcPhase::save(hid_t group) const {
 }
 
 void DsmcPhase::restore(hid_t group) {
+  // save() writes bonds/ exactly when tracking is on. The run's datasets, fixed at its start,
+  // count new bonds and re-collisions of bonded pairs only with tracking, so it must not change.
+  const bool tracked = h5::exists(group, "bonds");
+  if (tracked != (m_tracker != nullptr)) {
+    throw core::ConfigError(fmt::format(
+        "agglomeration.tracking.enabled: the checkpoint was written with it {}, the configuration says {}; a restart "
+        "must keep it (the run's outputs count new bonds only where bonds are tracked)",
+        tracked, m_tracker != nullptr));
+  }
   m_step.restore(group);
-  if (m_tracker && h5::exists(group, "bonds")) m_tracker->restore(h5::openGroup(group, "bonds").id());
+  if (m_tracker) m_tracker->restore(h5::openGroup(group, "bonds").id());
 }
 
 }  // namespace riser::dsmc

@@ -448,6 +448,24 @@ TEST(Cli, RestartRejectsAChangedGasStepAndKeepsTheRun) {
 
 // Issue #18 item 4: a restart that changes the parcel weight would mix weights (the inlet
 // adds parcels of the new one), which DSMC collisions cannot conserve momentum with.
+// The run's outputs count new bonds and re-collisions of bonded pairs only where bonds are
+// tracked (issue #18 item 6), and a run's datasets are fixed at its start: a restart that
+// switches tracking is refused by the key's name, in both directions.
+TEST(Cli, RestartRejectsAChangedBondTracking) {
+  const fs::path dir = fs::temp_directory_path() / "riser_restart_tracking";
+  for (const char* enabled : {"true", "false"}) {
+    const std::string other = std::string(enabled) == "true" ? "false" : "true";
+    ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms" +
+                       " --set agglomeration.tracking.enabled=" + enabled)
+                  .status,
+              0);
+    const auto r = runRiser("run --restart " + dir.string() +
+                            " --no-post --set run.end_time=8ms --set agglomeration.tracking.enabled=" + other);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("agglomeration.tracking.enabled"), std::string::npos) << r.output;
+  }
+}
+
 TEST(Cli, RestartRejectsAChangedParcelWeight) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_weight";
   ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms").status, 0);
