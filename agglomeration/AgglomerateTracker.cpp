@@ -103,7 +103,8 @@ bool AgglomerateTracker::bond(ParcelId a, ParcelId b) {
 }
 
 BondChange AgglomerateTracker::recordCollision(ParcelId a, ParcelId b, Outcome outcome) {
-  if (outcome == Outcome::Agglomerate) return bond(a, b) ? BondChange::NewBond : BondChange::BondedRecollision;
+  if (outcome == Outcome::Agglomerate)
+    return bond(a, b) ? BondChange::NewBond : BondChange::BondedRecollision;
   addParcel(a);
   addParcel(b);
   release(a);  // rebounded: both parcels leave their agglomerates

@@ -124,8 +124,8 @@ void collisionJson(const particles::CollisionCounts& t, nlohmann::json& j) {
     j["agglomerating_fraction"] = fractionOf(t.total_new_bonds, t.total_collisions);
     j["bonded_recollision_fraction"] = fractionOf(t.total_bonded_recollisions, t.total_collisions);
   } else {
-    for (const char* key :
-         {"new_bond_collisions", "bonded_recollisions", "agglomerating_fraction", "bonded_recollision_fraction"})
+    for (const char* key : {"new_bond_collisions", "bonded_recollisions", "agglomerating_fraction",
+                            "bonded_recollision_fraction"})
       j[key] = nullptr;
     j["bonds_not_counted"] = BONDS_NOT_COUNTED;
   }
@@ -138,9 +138,10 @@ std::string collisionText(const particles::CollisionCounts& t) {
     return t.total_collisions ? fmt::format("{:.4g}", static_cast<double>(part) / n) : std::string("-");
   };
   if (!t.bonds_counted) {
-    return fmt::format("{} collisions, {} sticking ({}); new bonds and re-collisions of bonded pairs not counted "
-                       "apart: {}",
-                       t.total_collisions, t.total_sticking, share(t.total_sticking), BONDS_NOT_COUNTED);
+    return fmt::format(
+        "{} collisions, {} sticking ({}); new bonds and re-collisions of bonded pairs not counted "
+        "apart: {}",
+        t.total_collisions, t.total_sticking, share(t.total_sticking), BONDS_NOT_COUNTED);
   }
   return fmt::format(
       "{} collisions: {} new bonds (agglomerating fraction {}), {} re-collisions of bonded pairs ({}); "
@@ -247,9 +248,9 @@ int commandRun(const RunOptions& options) {
       status == "completed" ? "" : "stopped by a signal; continue with riser run --restart " + dir.string());
   core::writeFileAtomically(dir / "summary.json",
                             summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
-  log->info(
-      "{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {}", status, totals.simulated_time,
-      totals.wall_time, totals.parcel_steps_per_second, collisionText(sim.particles().counters()));
+  log->info("{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {}", status,
+            totals.simulated_time, totals.wall_time, totals.parcel_steps_per_second,
+            collisionText(sim.particles().counters()));
   log->info("{}", wallTimeText(totals.times, sim));
   if (const std::string s = sim.gasConvergence().summary(); !s.empty()) log->warn("{}", s);
   if (status != "completed") {

@@ -29,13 +29,13 @@ std::vector<double> snapshotTimes(long first, long last, long every, double dt) 
   return times;
 }
 
-/// The columns of a parcel snapshot (docs/output-format.md), as writeParcels() fills them.
 /// The outputs that split the sticking collisions (agglomerating_collisions, its name before
 /// issue #18 item 6) into new bonds and re-collisions of bonded pairs, where the path counts
 /// them (particles::CollisionCounts::bonds_counted).
 constexpr const char* NEW_BONDS = "new_bond_collisions";
 constexpr const char* RECOLLISIONS = "bonded_recollisions";
 
+/// The columns of a parcel snapshot (docs/output-format.md), as writeParcels() fills them.
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
     {"x", "m"},   {"y", "m"},           {"u", "m/s"},
     {"v", "m/s"}, {"w", "m/s"},         {"diameter", "m"},
@@ -160,23 +160,24 @@ void Simulation::writeSeries(core::RunOutput& out) {
   const agglomeration::AgglomerateStatistics a = agglomerateStatistics(m_particles->agglomerateLabels());
   // Every gas step since the last sample, not only the sampled one (gas::ConvergenceMonitor).
   const gas::ConvergenceInterval gas_steps = m_gas->convergence().takeInterval();
-  std::map<std::string, double> values{{"parcels", static_cast<double>(m_particles->parcels().size())},
-                            {"injected", static_cast<double>(b.injected)},
-                            {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
-                            {"mass_in", b.mass_in},
-                            {"mass_out", b.mass_out},
-                            {"collisions", static_cast<double>(c.total_collisions)},
-                            {"agglomerating_collisions", static_cast<double>(c.total_sticking)},
-                            {"kinetic_energy", m_particles->kineticEnergy()},
-                            {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
-                            {"gas_residual", m_last_gas.residual},
-                            {"gas_iterations_max", static_cast<double>(gas_steps.max_iterations)},
-                            {"gas_residual_max", gas_steps.max_residual},
-                            {"gas_nonconverged_steps", static_cast<double>(gas_steps.nonconverged)},
-                            {"agglomerated_fraction", a.fraction},
-                            {"agglomerates", a.count},
-                            {"largest_agglomerate", a.largest},
-                            {"mean_agglomerate_size", a.mean_size}};
+  std::map<std::string, double> values{
+      {"parcels", static_cast<double>(m_particles->parcels().size())},
+      {"injected", static_cast<double>(b.injected)},
+      {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
+      {"mass_in", b.mass_in},
+      {"mass_out", b.mass_out},
+      {"collisions", static_cast<double>(c.total_collisions)},
+      {"agglomerating_collisions", static_cast<double>(c.total_sticking)},
+      {"kinetic_energy", m_particles->kineticEnergy()},
+      {"gas_iterations", static_cast<double>(m_last_gas.iterations)},
+      {"gas_residual", m_last_gas.residual},
+      {"gas_iterations_max", static_cast<double>(gas_steps.max_iterations)},
+      {"gas_residual_max", gas_steps.max_residual},
+      {"gas_nonconverged_steps", static_cast<double>(gas_steps.nonconverged)},
+      {"agglomerated_fraction", a.fraction},
+      {"agglomerates", a.count},
+      {"largest_agglomerate", a.largest},
+      {"mean_agglomerate_size", a.mean_size}};
   if (c.bonds_counted) {
     values[NEW_BONDS] = static_cast<double>(c.total_new_bonds);
     values[RECOLLISIONS] = static_cast<double>(c.total_bonded_recollisions);
@@ -200,21 +201,21 @@ void Simulation::writeFields(core::RunOutput& out) {
                             steps = asDouble(counters.parcel_steps), new_bonds = asDouble(counters.new_bonds),
                             recollisions = asDouble(counters.bonded_recollisions);
   std::map<std::string, std::span<const double>> fields{{"solids_fraction", solids},
-                            {"gas_velocity_x", gx},
-                            {"gas_velocity_y", gy},
-                            {"pressure", m_gas->view().pressure},
-                            {"parcel_count", moments.count},
-                            {"solids_velocity_x", moments.mean[0]},
-                            {"solids_velocity_y", moments.mean[1]},
-                            {"solids_velocity_z", moments.mean[2]},
-                            {"solids_velocity_var_x", moments.variance[0]},
-                            {"solids_velocity_var_y", moments.variance[1]},
-                            {"solids_velocity_var_z", moments.variance[2]},
-                            {"granular_temperature", moments.temperature},
-                            {"collisions", coll},
-                            {"agglomerating_collisions", sticking},
-                            {"parcel_steps", steps},
-                            {"granular_temperature_subcell", theta_sub}};
+                                                        {"gas_velocity_x", gx},
+                                                        {"gas_velocity_y", gy},
+                                                        {"pressure", m_gas->view().pressure},
+                                                        {"parcel_count", moments.count},
+                                                        {"solids_velocity_x", moments.mean[0]},
+                                                        {"solids_velocity_y", moments.mean[1]},
+                                                        {"solids_velocity_z", moments.mean[2]},
+                                                        {"solids_velocity_var_x", moments.variance[0]},
+                                                        {"solids_velocity_var_y", moments.variance[1]},
+                                                        {"solids_velocity_var_z", moments.variance[2]},
+                                                        {"granular_temperature", moments.temperature},
+                                                        {"collisions", coll},
+                                                        {"agglomerating_collisions", sticking},
+                                                        {"parcel_steps", steps},
+                                                        {"granular_temperature_subcell", theta_sub}};
   if (counters.bonds_counted) {
     fields[NEW_BONDS] = new_bonds;
     fields[RECOLLISIONS] = recollisions;

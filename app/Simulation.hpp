@@ -52,7 +52,7 @@ struct RunTotals {
   std::uint64_t particle_steps = 0;
   double parcel_steps = 0.0;             ///< Σ parcels over particle steps
   double parcel_steps_per_second = 0.0;  ///< of this invocation: its parcel steps over its wall time
-  std::uint64_t collisions = 0;  ///< what they did: particles().counters()
+  std::uint64_t collisions = 0;          ///< what they did: particles().counters()
   double mean_solids_fraction = 0.0;  ///< domain and time average over the second half of the samples
   WallTimes times;                    ///< of this invocation
 };

@@ -162,7 +162,8 @@ particles::CollisionCounts DemPhase::counters() const {
   const dem::DemCounters& c = m_phase.counters();
   // A DEM contact sticks when it makes a bond or touches a bonded pair again.
   m_sticking.resize(c.collisions.size());
-  for (std::size_t k = 0; k < m_sticking.size(); ++k) m_sticking[k] = c.new_bonds[k] + c.bonded_recollisions[k];
+  for (std::size_t k = 0; k < m_sticking.size(); ++k)
+    m_sticking[k] = c.new_bonds[k] + c.bonded_recollisions[k];
   return {c.collisions,
           m_sticking,
           c.new_bonds,

@@ -29,7 +29,8 @@ PairProperties particlePair(double m_i, double m_j, double r_i, double r_j) {
 }  // namespace
 
 void DemCounters::resize(std::size_t cells) {
-  for (auto* v : {&collisions, &new_bonds, &bonded_recollisions, &contact_steps, &parcel_steps}) v->assign(cells, 0);
+  for (auto* v : {&collisions, &new_bonds, &bonded_recollisions, &contact_steps, &parcel_steps})
+    v->assign(cells, 0);
 }
 
 void DemCounters::reset() {
@@ -609,8 +610,9 @@ void DemStep::restore(hid_t group) {
   if (!h5::exists(counters.id(), "new_bonds")) {
     // Nor do its contacts say which pairs had touched (Contact::collided): both are needed.
     throw std::runtime_error(
-        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart (issue #18 "
-        "item 6): its counters cannot be continued; continue it with the riser that wrote it, or start again");
+        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart "
+        "(issue #18 item 6): its counters cannot be continued; continue it with the riser that "
+        "wrote it, or start again");
   }
   m_counters.collisions = h5::readCounts(counters.id(), "collisions");
   m_counters.new_bonds = h5::readCounts(counters.id(), "new_bonds");

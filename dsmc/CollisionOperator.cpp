@@ -36,7 +36,8 @@ CollisionParams CollisionParams::fromYaml(const core::Node& node) {
 }
 
 void CollisionCounters::resize(std::size_t cells) {
-  for (auto* v : {&collisions, &sticking, &new_bonds, &bonded_recollisions, &parcel_steps}) v->assign(cells, 0);
+  for (auto* v : {&collisions, &sticking, &new_bonds, &bonded_recollisions, &parcel_steps})
+    v->assign(cells, 0);
 }
 
 void CollisionCounters::reset() {
@@ -312,8 +313,9 @@ void CollisionCounters::save(hid_t group) const {
 CollisionCounters CollisionCounters::restore(hid_t group, std::size_t cells) {
   if (!core::h5::exists(group, "new_bonds")) {
     throw std::runtime_error(
-        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart (issue #18 "
-        "item 6): its counters cannot be continued; continue it with the riser that wrote it, or start again");
+        "checkpoint written before new bonds and re-collisions of bonded pairs were counted apart "
+        "(issue #18 item 6): its counters cannot be continued; continue it with the riser that "
+        "wrote it, or start again");
   }
   CollisionCounters c;
   c.collisions = core::h5::readCounts(group, "collisions");

@@ -21,9 +21,10 @@ DsmcPhase::DsmcPhase(DsmcStepSetup setup, const agglomeration::TrackingParams& t
 
 particles::CollisionCounts DsmcPhase::counters() const {
   const CollisionCounters& c = m_step.collisions().counters();
-  return {c.collisions,       c.sticking,        c.new_bonds,       c.bonded_recollisions,
-          c.parcel_steps,     c.total_collisions, c.total_sticking, c.total_new_bonds,
-          c.total_bonded_recollisions, m_tracker != nullptr};
+  return {c.collisions,          c.sticking,        c.new_bonds,
+          c.bonded_recollisions, c.parcel_steps,    c.total_collisions,
+          c.total_sticking,      c.total_new_bonds, c.total_bonded_recollisions,
+          m_tracker != nullptr};
 }
 
 std::vector<std::int64_t> DsmcPhase::agglomerateLabels() const {
@@ -51,10 +52,11 @@ void DsmcPhase::restore(hid_t group) {
   // count new bonds and re-collisions of bonded pairs only with tracking, so it must not change.
   const bool tracked = h5::exists(group, "bonds");
   if (tracked != (m_tracker != nullptr)) {
-    throw core::ConfigError(fmt::format(
-        "agglomeration.tracking.enabled: the checkpoint was written with it {}, the configuration says {}; a restart "
-        "must keep it (the run's outputs count new bonds only where bonds are tracked)",
-        tracked, m_tracker != nullptr));
+    throw core::ConfigError(
+        fmt::format("agglomeration.tracking.enabled: the checkpoint was written with it {}, the "
+                    "configuration says {}; a restart must keep it (the run's outputs count new "
+                    "bonds only where bonds are tracked)",
+                    tracked, m_tracker != nullptr));
   }
   m_step.restore(group);
   if (m_tracker) m_tracker->restore(h5::openGroup(group, "bonds").id());

@@ -203,41 +203,52 @@ TEST(Cli, RunThenPostProducesResults) {
 TEST(Cli, SummaryLogAndRunFileCountNewBondsApartFromReCollisions) {
   namespace h5 = riser::core::h5;
   const fs::path dir = fs::temp_directory_path() / "riser_cli_bonds";
-  const auto r = runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=10ms");
+  const auto r =
+      runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=10ms");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   const auto n = j["collisions"].get<std::uint64_t>(), stuck = j["sticking_collisions"].get<std::uint64_t>(),
-             fresh = j["new_bond_collisions"].get<std::uint64_t>(), again = j["bonded_recollisions"].get<std::uint64_t>();
+             fresh = j["new_bond_collisions"].get<std::uint64_t>(),
+             again = j["bonded_recollisions"].get<std::uint64_t>();
   EXPECT_TRUE(j["bonds_counted"].get<bool>());
   EXPECT_GT(fresh, 0u);
   EXPECT_GT(again, 0u) << "the tiny riser's bonded pairs re-collide";
   EXPECT_EQ(stuck, fresh + again);
-  EXPECT_DOUBLE_EQ(j["agglomerating_fraction"].get<double>(), static_cast<double>(fresh) / static_cast<double>(n));
-  EXPECT_DOUBLE_EQ(j["bonded_recollision_fraction"].get<double>(), static_cast<double>(again) / static_cast<double>(n));
+  EXPECT_DOUBLE_EQ(j["agglomerating_fraction"].get<double>(),
+                   static_cast<double>(fresh) / static_cast<double>(n));
+  EXPECT_DOUBLE_EQ(j["bonded_recollision_fraction"].get<double>(),
+                   static_cast<double>(again) / static_cast<double>(n));
   EXPECT_DOUBLE_EQ(j["sticking_fraction"].get<double>(), static_cast<double>(stuck) / static_cast<double>(n));
   EXPECT_FALSE(j.contains("agglomerating_collisions"));
   const std::string log = slurp(dir / "run.log");
-  EXPECT_NE(log.find(fmt::format("{} collisions: {} new bonds (agglomerating fraction", n, fresh)), std::string::npos)
+  EXPECT_NE(log.find(fmt::format("{} collisions: {} new bonds (agglomerating fraction", n, fresh)),
+            std::string::npos)
       << log;
   EXPECT_NE(log.find(fmt::format("{} re-collisions of bonded pairs", again)), std::string::npos) << log;
   {
     h5::File f((dir / "run.h5").string(), h5::Mode::Read);
-    EXPECT_EQ(h5::readArray(f.id(), "time_series/new_bond_collisions").data.back(), static_cast<double>(fresh));
-    EXPECT_EQ(h5::readArray(f.id(), "time_series/bonded_recollisions").data.back(), static_cast<double>(again));
-    EXPECT_EQ(h5::readArray(f.id(), "time_series/agglomerating_collisions").data.back(), static_cast<double>(stuck));
+    EXPECT_EQ(h5::readArray(f.id(), "time_series/new_bond_collisions").data.back(),
+              static_cast<double>(fresh));
+    EXPECT_EQ(h5::readArray(f.id(), "time_series/bonded_recollisions").data.back(),
+              static_cast<double>(again));
+    EXPECT_EQ(h5::readArray(f.id(), "time_series/agglomerating_collisions").data.back(),
+              static_cast<double>(stuck));
     double per_cell = 0.0;  // the last frame is at the end, and every frame's counts are its own
     for (double v : h5::readArray(f.id(), "fields/new_bond_collisions").data) per_cell += v;
     EXPECT_EQ(per_cell, static_cast<double>(fresh));
   }
-  const auto off = runRiser("run " + TINY + " --out " + dir.string() +
-                            " --overwrite --no-post --set run.end_time=4ms --set agglomeration.tracking.enabled=false");
+  const auto off =
+      runRiser("run " + TINY + " --out " + dir.string() +
+               " --overwrite --no-post --set run.end_time=4ms --set agglomeration.tracking.enabled=false");
   ASSERT_EQ(off.status, 0) << off.output;
   const auto k = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   EXPECT_FALSE(k["bonds_counted"].get<bool>());
-  for (const char* key : {"new_bond_collisions", "bonded_recollisions", "agglomerating_fraction", "bonded_recollision_fraction"})
+  for (const char* key : {"new_bond_collisions", "bonded_recollisions", "agglomerating_fraction",
+                          "bonded_recollision_fraction"})
     EXPECT_TRUE(k[key].is_null()) << key;
   EXPECT_GT(k["sticking_fraction"].get<double>(), 0.0);
-  EXPECT_NE(k["bonds_not_counted"].get<std::string>().find("agglomeration.tracking.enabled"), std::string::npos);
+  EXPECT_NE(k["bonds_not_counted"].get<std::string>().find("agglomeration.tracking.enabled"),
+            std::string::npos);
   EXPECT_NE(slurp(dir / "run.log").find("new bonds and re-collisions of bonded pairs not counted apart"),
             std::string::npos);
   h5::File f((dir / "run.h5").string(), h5::Mode::Read);
@@ -455,12 +466,14 @@ TEST(Cli, RestartRejectsAChangedBondTracking) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_tracking";
   for (const char* enabled : {"true", "false"}) {
     const std::string other = std::string(enabled) == "true" ? "false" : "true";
-    ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms" +
-                       " --set agglomeration.tracking.enabled=" + enabled)
-                  .status,
-              0);
-    const auto r = runRiser("run --restart " + dir.string() +
-                            " --no-post --set run.end_time=8ms --set agglomeration.tracking.enabled=" + other);
+    ASSERT_EQ(
+        runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms" +
+                 " --set agglomeration.tracking.enabled=" + enabled)
+            .status,
+        0);
+    const auto r =
+        runRiser("run --restart " + dir.string() +
+                 " --no-post --set run.end_time=8ms --set agglomeration.tracking.enabled=" + other);
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("agglomeration.tracking.enabled"), std::string::npos) << r.output;
   }

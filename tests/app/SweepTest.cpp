@@ -109,11 +109,13 @@ TEST(Sweep, TwoByTwoWithTwoJobsAndOneFailingCase) {
   std::ifstream md(dir / "out" / "results.md");
   std::string md_header;
   std::getline(md, md_header);
-  for (const char* column : {"run.agglomerating_fraction", "run.bonded_recollision_fraction", "run.sticking_fraction"}) {
+  for (const char* column :
+       {"run.agglomerating_fraction", "run.bonded_recollision_fraction", "run.sticking_fraction"}) {
     EXPECT_NE(header.find(std::string(",") + column + ","), std::string::npos) << column;
     EXPECT_NE(md_header.find(std::string(" ") + column + " |"), std::string::npos) << column;
   }
-  for (const char* column : {",run.new_bond_collisions,", ",run.bonded_recollisions,", ",run.sticking_collisions,"})
+  for (const char* column :
+       {",run.new_bond_collisions,", ",run.bonded_recollisions,", ",run.sticking_collisions,"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
 }
 
@@ -125,8 +127,12 @@ TEST(Sweep, TableShowsOldAgglomeratingCountsAsStickingCounts) {
   const auto spec = app::SweepSpec::load(dir / "sweep.yaml");
   ASSERT_EQ(spec.cases.size(), 2u);
   nlohmann::json now, before, cases;
-  now = {{"collisions", 1000},          {"sticking_collisions", 900},       {"sticking_fraction", 0.9},
-         {"new_bond_collisions", 100},  {"bonded_recollisions", 800},       {"agglomerating_fraction", 0.1},
+  now = {{"collisions", 1000},
+         {"sticking_collisions", 900},
+         {"sticking_fraction", 0.9},
+         {"new_bond_collisions", 100},
+         {"bonded_recollisions", 800},
+         {"agglomerating_fraction", 0.1},
          {"bonded_recollision_fraction", 0.8}};
   before = {{"collisions", 1000}, {"agglomerating_collisions", 900}, {"agglomerating_fraction", 0.9}};
   for (const auto& [c, summary] : {std::pair{spec.cases[0], now}, {spec.cases[1], before}}) {
@@ -148,7 +154,8 @@ TEST(Sweep, TableShowsOldAgglomeratingCountsAsStickingCounts) {
   const auto value = [&](std::size_t row, const std::string& column) {
     const auto at = std::find(table[0].begin(), table[0].end(), column);
     EXPECT_NE(at, table[0].end()) << column;
-    return at == table[0].end() ? std::string("?") : table[row].at(static_cast<std::size_t>(at - table[0].begin()));
+    return at == table[0].end() ? std::string("?")
+                                : table[row].at(static_cast<std::size_t>(at - table[0].begin()));
   };
   EXPECT_EQ(value(1, "run.agglomerating_fraction"), "0.1");
   EXPECT_EQ(value(1, "run.bonded_recollision_fraction"), "0.8");

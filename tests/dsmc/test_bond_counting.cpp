@@ -61,7 +61,8 @@ struct Box {
   }
   /// A parcel at rest at the centre of sub-cell (sx, sy) of the 8 x 8 sub-cells; returns its id.
   std::uint64_t add(int sx, int sy) {
-    const std::size_t k = step.parcels().add({(sx + 0.5) * 0.5e-3, (sy + 0.5) * 0.5e-3, 0.0, 0.0, 0.0, D, RHO, WEIGHT});
+    const std::size_t k =
+        step.parcels().add({(sx + 0.5) * 0.5e-3, (sy + 0.5) * 0.5e-3, 0.0, 0.0, 0.0, D, RHO, WEIGHT});
     return step.parcels().id()[k];
   }
   void bond(std::uint64_t a, std::uint64_t b) {
@@ -79,7 +80,9 @@ struct Box {
   const dsmc::CollisionCounters& counters() const { return step.collisions().counters(); }
 };
 
-std::uint64_t sum(const std::vector<std::uint64_t>& v) { return std::accumulate(v.begin(), v.end(), std::uint64_t{0}); }
+std::uint64_t sum(const std::vector<std::uint64_t>& v) {
+  return std::accumulate(v.begin(), v.end(), std::uint64_t{0});
+}
 
 }  // namespace
 
@@ -151,8 +154,8 @@ dsmc::CollisionCounters randomBox(int threads) {
   Box box;
   core::RandomStream rng(5, core::Stream::Test, 0, 0);
   for (std::size_t k = 0; k < 20 * box.grid.cells(); ++k)
-    box.step.parcels().add({rng.uniform(0.0, box.grid.width), rng.uniform(0.0, box.grid.height), 0.03 * rng.normal(),
-                            0.03 * rng.normal(), 0.03 * rng.normal(), D, RHO, WEIGHT});
+    box.step.parcels().add({rng.uniform(0.0, box.grid.width), rng.uniform(0.0, box.grid.height),
+                            0.03 * rng.normal(), 0.03 * rng.normal(), 0.03 * rng.normal(), D, RHO, WEIGHT});
   for (int s = 0; s < 150; ++s) box.step.step(box.gas.view(), DT);
   omp_set_num_threads(1);
   return box.counters();
@@ -163,7 +166,8 @@ dsmc::CollisionCounters randomBox(int threads) {
 TEST(BondCounting, SplitIsThreadIndependentAddsUpAndSurvivesACheckpoint) {
   const dsmc::CollisionCounters one = randomBox(1), two = randomBox(2);
   std::printf("%llu collisions: %llu sticking = %llu new bonds + %llu re-collisions of bonded pairs\n",
-              static_cast<unsigned long long>(one.total_collisions), static_cast<unsigned long long>(one.total_sticking),
+              static_cast<unsigned long long>(one.total_collisions),
+              static_cast<unsigned long long>(one.total_sticking),
               static_cast<unsigned long long>(one.total_new_bonds),
               static_cast<unsigned long long>(one.total_bonded_recollisions));
   EXPECT_GT(one.total_new_bonds, 100u);
@@ -184,7 +188,8 @@ TEST(BondCounting, SplitIsThreadIndependentAddsUpAndSurvivesACheckpoint) {
     core::h5::writeCounts(core::h5::group(f.id(), "before_the_split").id(), "collisions", one.collisions);
   }
   core::h5::File f(path, core::h5::Mode::Read);
-  const auto back = dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "counters").id(), one.collisions.size());
+  const auto back =
+      dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "counters").id(), one.collisions.size());
   EXPECT_EQ(back.sticking, one.sticking);
   EXPECT_EQ(back.new_bonds, one.new_bonds);
   EXPECT_EQ(back.bonded_recollisions, one.bonded_recollisions);
@@ -192,7 +197,8 @@ TEST(BondCounting, SplitIsThreadIndependentAddsUpAndSurvivesACheckpoint) {
   EXPECT_EQ(back.total_new_bonds, one.total_new_bonds);
   EXPECT_EQ(back.total_bonded_recollisions, one.total_bonded_recollisions);
   try {
-    dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "before_the_split").id(), one.collisions.size());
+    dsmc::CollisionCounters::restore(core::h5::openGroup(f.id(), "before_the_split").id(),
+                                     one.collisions.size());
     ADD_FAILURE() << "a checkpoint without new_bonds was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("re-collisions of bonded pairs"), std::string::npos) << e.what();
