@@ -95,12 +95,11 @@ void DsmcStep::breakStretchedBonds() {
   m_tracker->breakBondsLongerThan(id, position, distance2, m_break_distance, m_parcels.tags());
 }
 
-void DsmcStep::recordEvent(const CollisionEvent& e) {
+agglomeration::BondChange DsmcStep::recordEvent(const CollisionEvent& e) {
   const auto a = static_cast<agglomeration::ParcelId>(e.a), b = static_cast<agglomeration::ParcelId>(e.b);
   if (e.agglomerated || !m_bodies) {
-    m_tracker->recordCollision(
+    return m_tracker->recordCollision(
         a, b, e.agglomerated ? agglomeration::Outcome::Agglomerate : agglomeration::Outcome::Rebound);
-    return;
   }
   // A rigid body rebounds whole, keeping its bonds; a parcel outside the step's bodies is
   // released as recordCollision() releases it (a rebound gives it a velocity of its own).
@@ -108,6 +107,20 @@ void DsmcStep::recordEvent(const CollisionEvent& e) {
   m_tracker->addParcel(b);
   if (!m_rigid.inBody(e.a)) m_tracker->release(a);
   if (!m_rigid.inBody(e.b)) m_tracker->release(b);
+  return agglomeration::BondChange::Released;
+}
+
+void DsmcStep::recordEvents() {
+  const auto& events = m_collisions.events();
+  for (std::size_t c = 0; c < events.size(); ++c) {
+    std::uint64_t new_bonds = 0, recollisions = 0;
+    for (const auto& e : events[c]) {
+      const agglomeration::BondChange change = recordEvent(e);
+      new_bonds += change == agglomeration::BondChange::NewBond;
+      recollisions += change == agglomeration::BondChange::BondedRecollision;
+    }
+    if (new_bonds + recollisions > 0) m_collisions.countBondChanges(c, new_bonds, recollisions);
+  }
 }
 
 void DsmcStep::placeInitial() { m_boundaries.placeInitial(m_parcels, m_setup.seed); }
@@ -122,11 +135,7 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   if (m_bodies) m_rigid.build(m_parcels, *m_tracker, m_tracking);
   m_collisions.collide(m_parcels, dt, m_setup.seed, m_step, m_bodies ? &m_rigid : nullptr);
   lap(m_times.collide);
-  if (m_tracker) {
-    for (const auto& cell : m_collisions.events()) {
-      for (const auto& e : cell) recordEvent(e);
-    }
-  }
+  if (m_tracker) recordEvents();
   lap(m_times.bonds);
   std::span<const double> extra;
   if (m_cohesive) {
