@@ -170,6 +170,7 @@ int commandRun(const RunOptions& options) {
       c.grid.nx, c.grid.ny, c.grid.width, c.grid.height, c.grid.depth, c.gas_model, c.gas.time_step,
       c.particles.time_step, c.substeps(), omp_get_max_threads(), c.run.end_time);
   for (const auto& line : derived.lines()) log->info("  {} = {}", line.name, line.text());
+  if (const std::string note = sim.gasSetupNote(); !note.empty()) log->info("gas: {}", note);
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -49,6 +51,15 @@ Simulation::Simulation(Case& c)
   m_max_speed = std::max(50.0, 50.0 * c.boundaries.bottom.gas_velocity);
   m_particles->porosity(m_porosity);
   m_gas->setPorosity(m_porosity);
+  m_obstacle_mask.assign(cells, 0.0);  // 1 where the cell centre lies inside an obstacle
+  for (int j = 0; j < m_grid.ny; ++j)
+    for (int i = 0; i < m_grid.nx; ++i)
+      if (core::obstacleDistance(m_grid.obstacles, m_grid.xCentre(i), m_grid.yCentre(j)) < 0.0)
+        m_obstacle_mask[m_grid.index(i, j)] = 1.0;
+}
+
+std::string Simulation::obstacleSeries(std::size_t k, char component) {
+  return fmt::format("obstacle_{}_force_{}", k, component);
 }
 
 void Simulation::gasStep() {
@@ -119,6 +130,10 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
                                                         {"mean_agglomerate_size", "count"}}) {
     out.addSeries(name, units);
   }
+  for (std::size_t k = 0; k < m_grid.obstacles.size(); ++k) {  // force of the gas on each obstacle
+    out.addSeries(obstacleSeries(k, 'x'), "N");
+    out.addSeries(obstacleSeries(k, 'y'), "N");
+  }
   for (const auto& [name, units] :
        std::vector<std::pair<std::string, std::string>>{{"solids_fraction", "1"},
                                                         {"gas_velocity_x", "m/s"},
@@ -135,7 +150,9 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
                                                         {"collisions", "count"},
                                                         {"agglomerating_collisions", "count"},
                                                         {"parcel_steps", "count"},
-                                                        {"granular_temperature_subcell", "m^2/s^2"}}) {
+                                                        {"granular_temperature_subcell", "m^2/s^2"},
+                                                        {"gas_vorticity", "1/s"},
+                                                        {"obstacle_mask", "1"}}) {
     out.addField(name, units);
   }
 }
@@ -146,7 +163,7 @@ void Simulation::writeSeries(core::RunOutput& out) {
   const agglomeration::AgglomerateStatistics a = agglomerateStatistics(m_particles->agglomerateLabels());
   // Every gas step since the last sample, not only the sampled one (gas::ConvergenceMonitor).
   const gas::ConvergenceInterval gas_steps = m_gas->convergence().takeInterval();
-  out.appendSeries(m_time, {{"parcels", static_cast<double>(m_particles->parcels().size())},
+  std::map<std::string, double> values{{"parcels", static_cast<double>(m_particles->parcels().size())},
                             {"injected", static_cast<double>(b.injected)},
                             {"exited", static_cast<double>(b.exited_top + b.exited_bottom)},
                             {"mass_in", b.mass_in},
@@ -162,7 +179,13 @@ void Simulation::writeSeries(core::RunOutput& out) {
                             {"agglomerated_fraction", a.fraction},
                             {"agglomerates", a.count},
                             {"largest_agglomerate", a.largest},
-                            {"mean_agglomerate_size", a.mean_size}});
+                            {"mean_agglomerate_size", a.mean_size}};
+  const std::vector<Eigen::Vector2d> forces = m_gas->obstacleForces();
+  for (std::size_t k = 0; k < forces.size(); ++k) {
+    values[obstacleSeries(k, 'x')] = forces[k].x();
+    values[obstacleSeries(k, 'y')] = forces[k].y();
+  }
+  out.appendSeries(m_time, values);
 }
 
 void Simulation::writeFields(core::RunOutput& out) {
@@ -170,9 +193,10 @@ void Simulation::writeFields(core::RunOutput& out) {
   const particles::CellMoments moments = particles::cellMoments(m_particles->parcels(), m_grid);
   const std::vector<double> theta_sub =
       particles::subcellTemperature(m_particles->parcels(), m_particles->binning());
-  std::vector<double> solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells), steps(cells);
+  std::vector<double> solids(cells), gx(cells), gy(cells), coll(cells), aggl(cells), steps(cells), vorticity(cells);
   for (std::size_t c = 0; c < cells; ++c) solids[c] = 1.0 - m_porosity[c];
   m_gas->cellVelocity(gx, gy);
+  m_gas->cellVorticity(vorticity);
   const auto& counters = m_particles->counters();
   for (std::size_t c = 0; c < cells; ++c) {
     coll[c] = static_cast<double>(counters.collisions[c]);
@@ -194,7 +218,9 @@ void Simulation::writeFields(core::RunOutput& out) {
                             {"collisions", coll},
                             {"agglomerating_collisions", aggl},
                             {"parcel_steps", steps},
-                            {"granular_temperature_subcell", theta_sub}});
+                            {"granular_temperature_subcell", theta_sub},
+                            {"gas_vorticity", vorticity},
+                            {"obstacle_mask", m_obstacle_mask}});
   m_particles->resetCounters();
   double mean_solids = 0.0;
   for (double s : solids) mean_solids += s;

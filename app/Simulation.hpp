@@ -83,6 +83,8 @@ class Simulation {
   double time() const { return m_time; }
   /// SIMPLEC convergence of the run's gas steps (restarts included).
   const gas::ConvergenceMonitor& gasConvergence() const { return m_gas->convergence(); }
+  /// What the gas phase chose from the case (pressure solver, obstacles), for run.log.
+  std::string gasSetupNote() const { return m_gas->setupNote(); }
 
  private:
   void gasStep();
@@ -91,6 +93,8 @@ class Simulation {
   void writeFields(core::RunOutput& out);
   void writeParcels(core::RunOutput& out) const;
   void checkParcels() const;
+  /// Name of the time series of the force on obstacle k along x or y (docs/output-format.md).
+  static std::string obstacleSeries(std::size_t k, char component);
   /// Agglomerate statistics (eta, count, largest, mean size, P(A)) of the parcels in the
   /// domain, from their labels (particles::ParticlePhase::agglomerateLabels()).
   agglomeration::AgglomerateStatistics agglomerateStatistics(std::span<const std::int64_t> labels) const;
@@ -102,6 +106,7 @@ class Simulation {
   std::unique_ptr<gas::GasPhase> m_gas;
   std::unique_ptr<particles::ParticlePhase> m_particles;  ///< collision.model dsmc | none | dem
   std::vector<double> m_porosity, m_beta, m_sx, m_sy;
+  std::vector<double> m_obstacle_mask;  ///< per cell, 1 inside an obstacle (output field)
   gas::StepReport m_last_gas;
   double m_time = 0.0;
   std::uint64_t m_gas_steps = 0;

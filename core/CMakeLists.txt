@@ -5,6 +5,7 @@ add_library(riser_core
   Config.cpp
   Grid.cpp
   Hdf5.cpp
+  Obstacle.cpp
   Progress.cpp
   RootFinding.cpp
   RunLock.cpp

@@ -29,7 +29,9 @@ Grid Grid::fromYaml(const Node& geometry, double default_depth) {
   const long ny = geometry.integer("ny", Range::closed(3, 100000), "cells along the height");
   const double depth = geometry.quantity("depth", "m", default_depth, Range::positive(),
                                          "out-of-plane depth of the pseudo-3D slab (default: one particle diameter, seed 000 sec. 2.2)");
-  return uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
+  Grid g = uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
+  g.obstacles = readObstacles(geometry, width, height, g.dx, g.dy);
+  return g;
 }
 
 int Grid::column(double x) const { return std::clamp(static_cast<int>(x / dx), 0, nx - 1); }

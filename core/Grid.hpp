@@ -7,8 +7,10 @@
 /// out-of-plane depth turns areas into volumes (pseudo-3D, seed 000 Eq. 13).
 
 #include <cstddef>
+#include <vector>
 
 #include "core/Config.hpp"
+#include "core/Obstacle.hpp"
 
 namespace riser::core {
 
@@ -20,10 +22,12 @@ struct Grid {
   double depth = 0.0;    ///< m, out-of-plane thickness of the slab
   double dx = 0.0;       ///< m
   double dy = 0.0;       ///< m
+  /// Solid bodies inside the domain (`geometry.obstacles`), none by default.
+  std::vector<Obstacle> obstacles;
 
   /// Builds a uniform grid; throws std::invalid_argument on fewer than 3 cells or non-positive sizes.
   static Grid uniform(int nx, int ny, double width, double height, double depth);
-  /// From `geometry: {width, height, nx, ny, depth}`; depth defaults to `default_depth`.
+  /// From `geometry: {width, height, nx, ny, depth, obstacles}`; depth defaults to `default_depth`.
   static Grid fromYaml(const Node& geometry, double default_depth);
 
   std::size_t cells() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }

@@ -7,9 +7,11 @@ add_library(riser_gas
   FftPressureSolver.cpp
   GasField.cpp
   GasMomentum.cpp
+  GasObstacles.cpp
   GasParams.cpp
   GasPhases.cpp
   GasSolver.cpp
+  ImmersedBoundary.cpp
   KfixGasPhase.cpp
   PressureSolvers.cpp
   PressureSystem.cpp

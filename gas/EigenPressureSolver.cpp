@@ -1,6 +1,6 @@
 #include "gas/EigenPressureSolver.hpp"
 
-#include <numeric>
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -47,11 +47,25 @@ void EigenPressureSolver::setCoefficients(const PressureSystem& s) {
     }
   }
   m_singular = s.singular();
-  for (int k = 0; k < n; ++k) t.emplace_back(k, k, diag[k]);
-  // Singular (pure Neumann/periodic) system: pin cell 0 by adding its diagonal once more.
-  // For a compatible rhs (zero sum) summing the rows gives d_0 x_0 = 0, so x_0 = 0 and the
-  // remaining equations are the original ones: the pin changes nothing but the constant.
-  if (m_singular) t.emplace_back(0, 0, diag[0] > 0.0 ? diag[0] : 1.0);
+  // A cell without any face coefficient (enclosed by an obstacle's solid faces) is outside the
+  // system: an identity row keeps the matrix regular, and solve() gives it x = 0.
+  m_coupled.assign(static_cast<std::size_t>(n), 1);
+  m_coupled_count = n;
+  int pin = -1;  // the first coupled cell
+  for (int k = 0; k < n; ++k) {
+    if (diag[k] == 0.0) {
+      m_coupled[k] = 0;
+      --m_coupled_count;
+      t.emplace_back(k, k, 1.0);
+      continue;
+    }
+    if (pin < 0) pin = k;
+    t.emplace_back(k, k, diag[k]);
+  }
+  // Singular (pure Neumann/periodic) system: pin the first coupled cell by adding its diagonal
+  // once more. For a compatible rhs (zero sum) summing the rows gives d_pin x_pin = 0, so
+  // x_pin = 0 and the remaining equations are the original ones: the pin changes nothing but the constant.
+  if (m_singular && pin >= 0) t.emplace_back(pin, pin, diag[pin]);
   m_matrix.resize(n, n);
   m_matrix.setFromTriplets(t.begin(), t.end());
   m_ldlt.compute(m_matrix);
@@ -62,13 +76,17 @@ void EigenPressureSolver::setCoefficients(const PressureSystem& s) {
 
 PressureSolveStats EigenPressureSolver::solve(std::span<const double> rhs, std::span<double> x, double) {
   const int n = static_cast<int>(rhs.size());
-  double m = 0.0;
-  if (m_singular) m = std::accumulate(rhs.begin(), rhs.end(), 0.0) / n;  // enforce compatibility
-  for (int k = 0; k < n; ++k) m_rhs[k] = rhs[k] - m;
+  // Means over the coupled cells (all of them without obstacles).
+  const auto coupledMean = [&](const auto& a) {
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) sum += m_coupled[k] ? a[k] : 0.0;
+    return sum / std::max(m_coupled_count, 1);
+  };
+  const double m = m_singular ? coupledMean(rhs) : 0.0;  // enforce compatibility
+  for (int k = 0; k < n; ++k) m_rhs[k] = m_coupled[k] ? rhs[k] - m : 0.0;
   m_x = m_ldlt.solve(m_rhs);
-  double mx = 0.0;
-  if (m_singular) mx = m_x.mean();  // same gauge as the FFT solver: zero mean
-  for (int k = 0; k < n; ++k) x[k] = m_x[k] - mx;
+  const double mx = m_singular ? coupledMean(m_x) : 0.0;  // same gauge as the FFT solver: zero mean
+  for (int k = 0; k < n; ++k) x[k] = m_coupled[k] ? m_x[k] - mx : 0.0;
   return {1, 0.0};
 }
 

@@ -7,6 +7,8 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <vector>
+
 #include "gas/PressureSolver.hpp"
 
 namespace riser::gas {
@@ -23,6 +25,8 @@ class EigenPressureSolver final : public PressureSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_ldlt;
   Eigen::VectorXd m_rhs, m_x;
   bool m_singular = false;
+  std::vector<unsigned char> m_coupled;  // 0 for a cell without any face coefficient (inside an obstacle)
+  int m_coupled_count = 0;
 };
 
 }  // namespace riser::gas

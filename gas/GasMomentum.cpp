@@ -59,20 +59,22 @@ inline double deferredFlux(double f, double m2, double m1, double p1, double p2)
 
 void GasSolver::assembleU(double dt) {
   switch (m_params.solver.convection) {
-    case Convection::Upwind: return assembleUWith<Convection::Upwind>(dt);
-    case Convection::Central: return assembleUWith<Convection::Central>(dt);
-    case Convection::VanLeer: return assembleUWith<Convection::VanLeer>(dt);
-    case Convection::Minmod: return assembleUWith<Convection::Minmod>(dt);
+    case Convection::Upwind: assembleUWith<Convection::Upwind>(dt); break;
+    case Convection::Central: assembleUWith<Convection::Central>(dt); break;
+    case Convection::VanLeer: assembleUWith<Convection::VanLeer>(dt); break;
+    case Convection::Minmod: assembleUWith<Convection::Minmod>(dt); break;
   }
+  immerseRowsU();
 }
 
 void GasSolver::assembleV(double dt) {
   switch (m_params.solver.convection) {
-    case Convection::Upwind: return assembleVWith<Convection::Upwind>(dt);
-    case Convection::Central: return assembleVWith<Convection::Central>(dt);
-    case Convection::VanLeer: return assembleVWith<Convection::VanLeer>(dt);
-    case Convection::Minmod: return assembleVWith<Convection::Minmod>(dt);
+    case Convection::Upwind: assembleVWith<Convection::Upwind>(dt); break;
+    case Convection::Central: assembleVWith<Convection::Central>(dt); break;
+    case Convection::VanLeer: assembleVWith<Convection::VanLeer>(dt); break;
+    case Convection::Minmod: assembleVWith<Convection::Minmod>(dt); break;
   }
+  immerseRowsV();
 }
 
 // The assembly is split into face passes and a control-volume pass. A face pass fills one

@@ -14,9 +14,9 @@ SolverParams SolverParams::fromYaml(const core::Node& s) {
                                                 "outer SIMPLEC iterations per time step"));
   p.tolerance = s.number("tolerance", p.tolerance, core::Range::positive(),
                          "stop when the normalised mass residual and velocity change fall below this");
-  p.pressure_solver = pressureSolvers().select(s, "pressure_solver", p.pressure_solver,
-                                               "pressure-correction solver: fft (DCT/FFT direct, PCG for "
-                                               "variable coefficients) or eigen (sparse LDLT)");
+  p.pressure_solver = s.choice("pressure_solver", pressureSolverChoices(), p.pressure_solver,
+                               "pressure-correction solver: fft (DCT/FFT direct, PCG for variable coefficients), "
+                               "eigen (sparse LDLT), or auto (fft without obstacles, eigen with them)");
   p.pressure_tolerance = s.number("pressure_tolerance", p.pressure_tolerance, core::Range::positive(),
                                   "relative residual of iterative pressure solves");
   p.momentum_sweeps = static_cast<int>(s.integer("momentum_sweeps", p.momentum_sweeps, core::Range::closed(1, 1000),

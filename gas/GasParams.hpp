@@ -14,7 +14,7 @@ enum class Convection { Upwind, Central, VanLeer, Minmod };
 struct SolverParams {
   int max_iterations = 20;           ///< outer SIMPLEC iterations per step
   double tolerance = 1e-6;           ///< on the normalised mass residual and velocity change
-  std::string pressure_solver = "fft";  ///< fft | eigen
+  std::string pressure_solver = "auto";  ///< auto | fft | eigen (choosePressureSolver)
   double pressure_tolerance = 1e-12;    ///< relative residual of the iterative pressure solves
   int momentum_sweeps = 1;          ///< symmetric Gauss–Seidel sweeps per momentum solve
   Convection convection = Convection::VanLeer;

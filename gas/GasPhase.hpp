@@ -9,6 +9,9 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
@@ -35,6 +38,12 @@ class GasPhase {
   ConvergenceMonitor& convergence() { return m_convergence; }
   const ConvergenceMonitor& convergence() const { return m_convergence; }
   virtual void cellVelocity(std::span<double> ux, std::span<double> uy) const = 0;
+  /// Vorticity ∂v/∂x − ∂u/∂y per cell, 1/s.
+  virtual void cellVorticity(std::span<double> out) const = 0;
+  /// Force of the gas on each obstacle of the grid (core::Grid::obstacles order), N.
+  virtual std::vector<Eigen::Vector2d> obstacleForces() const = 0;
+  /// Choices the phase made from the case that the run log should show (empty: none).
+  virtual std::string setupNote() const { return {}; }
   /// Checkpoint: everything needed to continue bit-identically, into `group`.
   virtual void save(hid_t group) const = 0;
   /// Restores what save() wrote; the porosity must already be set (the boundary values and

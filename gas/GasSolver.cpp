@@ -100,7 +100,12 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   m_cv.resize(nv);
   m_system.resize(nx, ny, m_periodic_x, m_periodic_y);
   m_subgrid = subgridModels().create(params.subgrid_model, params);
-  m_pressure_solver = pressureSolvers().create(params.solver.pressure_solver);
+  m_ib = ImmersedBoundary(grid, m_iu_lo, m_iu_hi, m_jv_lo, m_jv_hi);
+  m_obstacle_force.assign(m_ib.obstacles(), Eigen::Vector2d::Zero());
+  const PressureSolverChoice choice = choosePressureSolver(params.solver.pressure_solver, !m_ib.empty());
+  m_pressure_solver_name = choice.name;
+  m_pressure_solver_reason = choice.reason;
+  m_pressure_solver = pressureSolvers().create(m_pressure_solver_name);
   // Initial field: uniform (default zero, seed 000 sec. 2.4) or plug flow from the inlet.
   const double u0 = params.initial.velocity_x;
   const double v0 = params.initial.from_inlet && bc.bottom.kind == BoundaryKind::Inlet ? bc.bottom.gas_velocity
@@ -281,6 +286,7 @@ void GasSolver::applyBoundaryValues() {
     m_v[iv(i, 0)] = m_bc.bottom.kind == BoundaryKind::Inlet ? m_bc.bottom.gas_velocity / m_eps[ic(i, 0)] : 0.0;
     if (!m_outlet) m_v[iv(i, ny)] = 0.0;
   }
+  zeroSolidFaces();
 }
 
 // Mass fluxes ρ ε_f u_f A through every face (kg/s), from the current velocities.
@@ -399,6 +405,7 @@ void GasSolver::updatePressureSystem(double dt) {
       m_system.cy[iv(i, j)] = (j == ny ? 2.0 : 1.0) * rho * e * m_ay * d;
     }
   }
+  immersePressureSystem();
   m_pressure_solver->setCoefficients(m_system);
   m_coefficients_dirty = false;
   m_coefficients_dt = dt;
@@ -559,6 +566,7 @@ StepReport GasSolver::advance(double dt) {
     const PressureSolveStats stats = m_pressure_solver->solve(m_rhs, m_pc, m_params.solver.pressure_tolerance);
     pressure_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
     report.pressure_iterations += stats.iterations;
+    for (const std::size_t c : m_enclosed) m_pc[c] = 0.0;  // outside the system: any value solves their row
     correct();
   }
   report.residual = massImbalance(dt) / m_ref;  // after the last correction

@@ -20,6 +20,7 @@
 #include "core/Grid.hpp"
 #include "gas/GasField.hpp"
 #include "gas/GasParams.hpp"
+#include "gas/ImmersedBoundary.hpp"
 #include "gas/PressureSolver.hpp"
 #include "gas/SubgridModel.hpp"
 
@@ -74,6 +75,21 @@ class GasSolver {
   std::span<const double> strainRate() const { return m_strain; }
   /// |S| at a point, bilinear between cell centres, 1/s.
   double strainRateAt(double x, double y) const;
+  /// Vorticity ∂v/∂x − ∂u/∂y at cell centres (mean of the four corner values), 1/s, nx*ny.
+  void cellVorticity(std::span<double> out) const;
+  /// Force of the gas on each obstacle of the grid (core::Grid::obstacles order), N: pressure
+  /// and viscous stress over its surface, as the momentum the discrete equations exchange
+  /// with its faces (GasObstacles.cpp). From the step's last momentum assembly, which is that
+  /// of the final field when the step converged.
+  std::span<const Eigen::Vector2d> obstacleForces() const { return m_obstacle_force; }
+  /// The obstacles' faces (empty without obstacles).
+  const ImmersedBoundary& immersedBoundary() const { return m_ib; }
+  /// Cells whose faces are all solid or closed sides: no flux to balance, so they are outside
+  /// the pressure-correction system (every coefficient of their row is zero) and keep p' = 0.
+  const std::vector<std::size_t>& enclosedCells() const { return m_enclosed; }
+  /// Registry name of the pressure solver in use, and why it was chosen ("auto" resolved).
+  const std::string& pressureSolverName() const { return m_pressure_solver_name; }
+  const std::string& pressureSolverReason() const { return m_pressure_solver_reason; }
   /// Total gas momentum Σ ρ ε_f u_f V_f, kg m/s (boundary faces count half).
   Eigen::Vector2d totalMomentum() const;
   /// Net mass outflow of a cell divided by ρ: Σ_faces ε_f u_f·n A_f, m^3/s (continuity check).
@@ -136,6 +152,10 @@ class GasSolver {
   template <Convection S> void assembleUWith(double dt);
   template <Convection S> void assembleVWith(double dt);
   void refreshTimeTerm(double dt);
+  void immerseRowsU();  // obstacles: solid rows u = 0, no-slip at the surface, forces (GasObstacles.cpp)
+  void immerseRowsV();
+  void zeroSolidFaces();
+  void immersePressureSystem();  // solid faces out of the pressure correction, cut faces with their own ã
   [[noreturn]] void throwDiverged(const std::string& what) const;
   struct RowStencil {  // a row of n unknown faces from `first`; inside it the neighbours are at ±1
     std::ptrdiff_t first = 0;
@@ -161,6 +181,10 @@ class GasSolver {
   int m_iu_lo, m_iu_hi, m_jv_lo, m_jv_hi;  // ranges of unknown faces [lo, hi)
   double m_ax, m_ay, m_vol;                // x-face area, y-face area, cell volume
   std::unique_ptr<SubgridModel> m_subgrid;
+  ImmersedBoundary m_ib;
+  std::vector<Eigen::Vector2d> m_obstacle_force;  // N, per obstacle, of the last assembly
+  std::vector<std::size_t> m_enclosed;  // cells without any pressure-system coefficient (inside a body)
+  std::string m_pressure_solver_name, m_pressure_solver_reason;
   std::unique_ptr<PressureSolver> m_pressure_solver;
   PressureSystem m_system;
   bool m_coefficients_dirty = true;

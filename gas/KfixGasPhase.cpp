@@ -9,6 +9,17 @@ void KfixGasPhase::cellVelocity(std::span<double> ux, std::span<double> uy) cons
   m_solver.cellVelocityY(uy);
 }
 
+std::string KfixGasPhase::setupNote() const {
+  const ImmersedBoundary& ib = m_solver.immersedBoundary();
+  std::string note = "pressure solver " + m_solver.pressureSolverName() + " (" + m_solver.pressureSolverReason() + ")";
+  if (!ib.empty()) {
+    note += "; " + std::to_string(ib.obstacles()) + " obstacle(s): " +
+            std::to_string(ib.u().solid.size() + ib.v().solid.size()) + " solid faces, " +
+            std::to_string(ib.u().cut.size() + ib.v().cut.size()) + " faces at the surface";
+  }
+  return note;
+}
+
 void KfixGasPhase::save(hid_t group) const {
   core::h5::writeArray(group, "u", m_solver.u(), {m_solver.u().size()}, "m/s");
   core::h5::writeArray(group, "v", m_solver.v(), {m_solver.v().size()}, "m/s");

@@ -26,6 +26,11 @@ class KfixGasPhase final : public GasPhase {
     return report;
   }
   void cellVelocity(std::span<double> ux, std::span<double> uy) const override;
+  void cellVorticity(std::span<double> out) const override { m_solver.cellVorticity(out); }
+  std::vector<Eigen::Vector2d> obstacleForces() const override {
+    return {m_solver.obstacleForces().begin(), m_solver.obstacleForces().end()};
+  }
+  std::string setupNote() const override;
   void save(hid_t group) const override;
   void restore(hid_t group, double time, long steps) override;
   static std::unique_ptr<GasPhase> make(const core::Grid& grid, const core::Boundaries& b,

@@ -13,13 +13,20 @@ namespace riser::gas {
 class QuiescentGasPhase final : public GasPhase {
  public:
   QuiescentGasPhase(const core::Grid& grid, const core::Boundaries& b, const GasParams& p)
-      : GasPhase(p.solver), m_gas(grid, p.density, p.viscosity, b.periodicX(), b.periodicY()) {}
+      : GasPhase(p.solver),
+        m_gas(grid, p.density, p.viscosity, b.periodicX(), b.periodicY()),
+        m_obstacles(grid.obstacles.size()) {}
   GasFieldView view() const override { return m_gas.view(); }
   void setPorosity(std::span<const double> eps) override { m_gas.setPorosity(eps); }
   void setInterphaseCoupling(std::span<const double>, std::span<const double>,
                              std::span<const double>) override {}
   StepReport advance(double dt) override;
   void cellVelocity(std::span<double> ux, std::span<double> uy) const override;
+  void cellVorticity(std::span<double> out) const override;
+  /// At rest and at uniform pressure: no force on any obstacle.
+  std::vector<Eigen::Vector2d> obstacleForces() const override {
+    return std::vector<Eigen::Vector2d>(m_obstacles, Eigen::Vector2d::Zero());
+  }
   void save(hid_t) const override {}  // at rest: no state beyond the porosity
   void restore(hid_t, double, long) override {}
   static std::unique_ptr<GasPhase> make(const core::Grid& grid, const core::Boundaries& b,
@@ -27,6 +34,7 @@ class QuiescentGasPhase final : public GasPhase {
 
  private:
   QuiescentGas m_gas;
+  std::size_t m_obstacles = 0;
 };
 
 }  // namespace riser::gas

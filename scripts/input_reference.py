@@ -28,6 +28,9 @@ VARIANTS = [
     ("inputs/base_case.yaml", ["particles.inlet.mass_flux=", "particles.inlet.number_flux=1e6"]),
     ("inputs/base_case.yaml", ["gas.subgrid.model=none", "gas.subgrid.c_t="]),
     ("inputs/base_case.yaml", ["boundaries.left.type=periodic", "boundaries.right.type=periodic"]),
+    ("inputs/cylinder_wake_re40.yaml", []),
+    ("inputs/cylinder_wake_re40.yaml",
+     ["geometry.obstacles=[{shape: rectangle, centre: [30.1 mm, 20 mm], size: [2 mm, 1 mm]}]"]),
 ]
 
 HEADER = """# Input reference

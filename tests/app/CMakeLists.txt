@@ -22,8 +22,10 @@ add_test(NAME Sweep.SlurmJobArrayOnLocalhost
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_localhost_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}/tests/data/tiny_riser.yaml)
 set_tests_properties(Sweep.SlurmJobArrayOnLocalhost PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
 
-# Every input runs for a few gas steps (CONVENTIONS.md, pattern 14).
+# Every input runs for a few gas steps (CONVENTIONS.md, pattern 14). An input whose gas
+# step is longer than the sampling interval below also gets a shorter step here.
 file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
+set(input_overrides_cylinder_wake_re40 --set gas.time_step=1e-4)
 foreach(input ${input_files})
   get_filename_component(name ${input} NAME_WE)
   if(name MATCHES "^sweep_")
@@ -31,7 +33,8 @@ foreach(input ${input_files})
   else()
     add_test(NAME input_${name}
              COMMAND riser run ${input} --out ${CMAKE_CURRENT_BINARY_DIR}/input_runs/${name} --overwrite --no-post --threads 1
-                     --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4)
+                     --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4
+                     ${input_overrides_${name}})
   endif()
   set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()

@@ -119,7 +119,7 @@ TEST(Cli, UnknownModelNameListsTheRegisteredOnesInEveryFamily) {
       {"cohesion.force_law.model", riser::agglomeration::forceLaws().names(), ""},
       {"gas.model", riser::gas::gasPhases().names(), ""},
       {"gas.subgrid.model", riser::gas::subgridModels().names(), ""},
-      {"gas.solver.pressure_solver", riser::gas::pressureSolvers().names(), ""},
+      {"gas.solver.pressure_solver", riser::gas::pressureSolverChoices(), ""},
       {"postproc.analyses", riser::postproc::analyses().names(), ""},
   };
   for (const Family& f : families) {

@@ -35,3 +35,42 @@ TEST(Boundaries, RiserDefaultsAndPeriodicBox) {
   EXPECT_FALSE(b.periodicX());
   EXPECT_TRUE(Boundaries::periodicBox().periodicY());
 }
+
+// geometry.obstacles: circles and rectangles with their signed distances, and the three
+// input errors, each at the item's line.
+TEST(Obstacles, ReadWithSignedDistances) {
+  auto cfg = Config::fromString(
+      "geometry:\n  width: 30 mm\n  height: 40 mm\n  nx: 30\n  ny: 40\n  obstacles:\n"
+      "    - {shape: circle, centre: [15 mm, 10 mm], diameter: 2 mm}\n"
+      "    - {shape: rectangle, centre: [15 mm, 30 mm], size: [4 mm, 2 mm]}\n");
+  const Grid g = Grid::fromYaml(cfg.root().child("geometry"), 1e-3);
+  ASSERT_EQ(g.obstacles.size(), 2u);
+  EXPECT_NEAR(g.obstacles[0].signedDistance(0.015, 0.010), -0.001, 1e-15);
+  EXPECT_NEAR(g.obstacles[0].signedDistance(0.018, 0.010), 0.002, 1e-15);
+  EXPECT_NEAR(g.obstacles[1].signedDistance(0.015, 0.030), -0.001, 1e-15);  // nearer the long sides
+  EXPECT_NEAR(g.obstacles[1].signedDistance(0.020, 0.030), 0.003, 1e-15);
+  EXPECT_NEAR(g.obstacles[1].signedDistance(0.020, 0.035), 0.005, 1e-15);  // corner: Euclidean 3-4-5
+  int nearest = -1;
+  EXPECT_LT(obstacleDistance(g.obstacles, 0.015, 0.0305, &nearest), 0.0);
+  EXPECT_EQ(nearest, 1);
+}
+
+TEST(Obstacles, BadInputIsAnErrorAtItsLine) {
+  const auto fails = [](const std::string& item, const std::string& what) {
+    auto cfg = Config::fromString("geometry:\n  width: 30 mm\n  height: 40 mm\n  nx: 30\n  ny: 40\n  obstacles:\n"
+                                  "    - {shape: circle, centre: [15 mm, 10 mm], diameter: 2 mm}\n" + item);
+    try {
+      Grid::fromYaml(cfg.root().child("geometry"), 1e-3);
+      ADD_FAILURE() << "accepted: " << item;
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(":8:"), std::string::npos) << m;  // the second item's line
+      EXPECT_NE(m.find(what), std::string::npos) << m;
+    }
+  };
+  fails("    - {shape: ellipse, centre: [15 mm, 30 mm]}\n", unknownName("ellipse", {"circle", "rectangle"}));
+  fails("    - {shape: circle, centre: [1 mm, 30 mm], diameter: 2 mm}\n", "must lie inside the domain");
+  fails("    - {shape: rectangle, centre: [15 mm, 39 mm], size: [2 mm, 2 mm]}\n", "must lie inside the domain");
+  fails("    - {shape: rectangle, centre: [16.5 mm, 10 mm], size: [2 mm, 2 mm]}\n", "overlaps obstacle 0");
+  fails("    - {shape: circle, centre: [15 mm, 10 mm], size: [2 mm, 2 mm]}\n", "diameter");
+}

@@ -3,7 +3,7 @@ riser_add_test(gas_unit_tests SOURCES test_pressure_solvers.cpp test_subgrid.cpp
                test_gas_phases.cpp
                test_convergence_monitor.cpp
                LIBS riser_gas LABELS gas TIMEOUT 120)
-riser_add_test(gas_verification_tests SOURCES test_channel.cpp test_porosity.cpp test_taylor_green.cpp
+riser_add_test(gas_verification_tests SOURCES test_channel.cpp test_porosity.cpp test_taylor_green.cpp test_obstacles.cpp
                LIBS riser_gas LABELS gas TIMEOUT 300)
 # The cavity carries labels "gas;long", which riser_add_test cannot set (gtest_discover_tests
 # keeps only the first label of a list; tests/CMakeLists.txt), so this one test is registered
@@ -19,3 +19,17 @@ set_tests_properties(GasCavity.Re100CentrelinesMatchGhia PROPERTIES LABELS "gas;
 add_executable(gas_cavity_tool cavity_tool.cpp)
 target_link_libraries(gas_cavity_tool PRIVATE riser_gas riser_warnings)
 target_compile_definitions(gas_cavity_tool PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+# Not a test: the cylinder wake at any Re, resolution and domain (docs/gas.md sec. 8.7).
+add_executable(gas_wake_tool wake_tool.cpp)
+target_link_libraries(gas_wake_tool PRIVATE riser_gas riser_warnings)
+
+# The steady cylinder wakes (labels "gas;long", registered as the cavity is).
+add_executable(gas_wake_tests test_wake.cpp)
+target_link_libraries(gas_wake_tests PRIVATE riser_gas GTest::gtest GTest::gtest_main riser_warnings)
+foreach(re 20 40)
+  add_test(NAME GasWake.Re${re}DragAndRecirculationMatchDennisChang
+           COMMAND gas_wake_tests --gtest_filter=GasWake.Re${re}DragAndRecirculationMatchDennisChang)
+  set_tests_properties(GasWake.Re${re}DragAndRecirculationMatchDennisChang PROPERTIES LABELS "gas;long" TIMEOUT 900
+                       ENVIRONMENT "${RISER_TEST_ENV}")
+endforeach()

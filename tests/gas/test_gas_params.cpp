@@ -16,7 +16,7 @@ TEST(GasParams, DefaultsMatchTheSeed) {
   EXPECT_DOUBLE_EQ(p.gravity, 9.80665);
   EXPECT_EQ(p.subgrid_model, "deardorff");
   EXPECT_DOUBLE_EQ(p.c_t, 0.1);
-  EXPECT_EQ(p.solver.pressure_solver, "fft");
+  EXPECT_EQ(p.solver.pressure_solver, "auto");
   EXPECT_EQ(p.solver.convection, Convection::VanLeer);
   EXPECT_DOUBLE_EQ(p.body_force_x, 0.0);
 }

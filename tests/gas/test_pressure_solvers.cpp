@@ -83,7 +83,48 @@ TEST_P(EverySolver, SolvesEverySupportedSystem) {
   }
 }
 
+// An obstacle as the gas solver hands it over: its solid faces carry no coefficient, so the
+// cells they enclose have empty rows (outside the system) and the rest sees a Neumann hole.
+// Every solver must solve the remaining system and leave the enclosed cells at 0.
+TEST_P(EverySolver, SolvesASystemWithAnObstacleHole) {
+  for (const Case c : {Case{Sides::Closed, Sides::Outlet, false}, Case{Sides::Closed, Sides::Closed, false},
+                       Case{Sides::Periodic, Sides::Outlet, true}}) {
+    PressureSystem s = makeSystem(c.x, c.y, c.variable);
+    const int nx = s.nx;
+    std::vector<bool> enclosed(static_cast<std::size_t>(nx) * s.ny, false);
+    for (int j = 3; j <= 5; ++j)
+      for (int i = 5; i <= 7; ++i) {
+        enclosed[i + nx * j] = true;
+        s.cx[i + (nx + 1) * j] = s.cx[i + 1 + (nx + 1) * j] = 0.0;
+        s.cy[i + nx * j] = s.cy[i + nx * (j + 1)] = 0.0;
+      }
+    std::vector<double> b = makeRhs(s);
+    double mean = 0.0;  // compatible over the coupled cells, zero in the enclosed ones
+    int coupled = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (enclosed[k]) b[k] = 0.0;
+      else { mean += b[k]; ++coupled; }
+    }
+    if (s.singular())
+      for (std::size_t k = 0; k < b.size(); ++k) b[k] -= enclosed[k] ? 0.0 : mean / coupled;
+    auto solver = pressureSolvers().create(GetParam());
+    solver->setCoefficients(s);
+    std::vector<double> x(b.size());
+    solver->solve(b, x, 1e-13);
+    for (std::size_t k = 0; k < b.size(); ++k) if (enclosed[k]) x[k] = 0.0;  // as the gas solver does for PCG
+    EXPECT_LT(relativeResidual(s, x, b), 1e-12) << GetParam() << " case " << int(c.x) << int(c.y) << c.variable;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Gas, EverySolver, ::testing::ValuesIn(pressureSolvers().names()));
+
+// `auto` takes the transform solve without obstacles and LDLT with them; explicit names stay.
+TEST(PressureSolvers, AutoPicksByObstacles) {
+  EXPECT_EQ(choosePressureSolver("auto", false).name, "fft");
+  EXPECT_EQ(choosePressureSolver("auto", true).name, "eigen");
+  EXPECT_EQ(choosePressureSolver("fft", true).name, "fft");
+  for (const bool obstacles : {false, true}) EXPECT_TRUE(pressureSolvers().contains(choosePressureSolver("auto", obstacles).name));
+}
 
 // Uniform coefficients are detected and solved by one transform pair; varying ones by PCG,
 // which with the mean-coefficient preconditioner converges in few iterations.
