@@ -2,14 +2,14 @@
 # of the obstacles in the gas solver (docs/gas.md sec. 4a and 8.7; the test
 # GasWake.Re40DragAndRecirculationMatchDennisChang runs the same flow in units D = U = 1).
 # The seed 002 cylinder (D = 2 mm) in air, at the speed that gives Re = 40, in a channel
-# 30 D wide with free-slip sides (the seed's symmetry sides), the cylinder 10 D above the
-# inlet and 20 D below the outlet. The channel is vertical (flow in +y, the riser's
+# 30 D wide with free-slip sides (the seed's symmetry sides), the cylinder 20 D above the
+# inlet and 15 D below the outlet (an inlet 10 D upstream would raise C_D by 3 %: sec. 8.7). The channel is vertical (flow in +y, the riser's
 # orientation), so no new boundary types are needed: inlet below, outlet above.
-# The run marches to the steady state (t = 80 D/U) in 533 steps of CFL 1.5 on 301 x 300
+# The run marches to the steady state (t = 80 D/U) in 533 steps of CFL 1.5 on 301 x 350
 # cells (D/dx = 10); about 5 min on one loaded core. Outputs: the force on the cylinder in
 # run.h5 /time_series/obstacle_0_force_{x,y} (drag along y: C_D = F_y / (0.5 rho U^2 D depth)
-# = 1.62 here at D/dx = 10, 1.57 on finer grids, Dennis & Chang 1970: 1.522), the velocity,
-# vorticity and obstacle mask fields (run.xmf for ParaView).
+# = CDRUN here at D/dx = 10, 2.5 % above the grid-converged value; Dennis & Chang 1970: 1.52),
+# the velocity, vorticity and obstacle mask fields (run.xmf for ParaView).
 # Run: build/app/riser run inputs/cylinder_wake_re40.yaml --out runs/cylinder_wake_re40
 
 run:
@@ -23,12 +23,12 @@ run:
 
 geometry:
   width: 60.2 mm            # 301 cells of D/10: odd, so that the axis x = W/2 is a column of v faces
-  height: 60 mm             # 10 D upstream + 20 D downstream of the centre
+  height: 70 mm             # 20 D upstream + 15 D downstream of the centre
   nx: 301
-  ny: 300                   # dx = dy = 0.2 mm = D/10
+  ny: 350                   # dx = dy = 0.2 mm = D/10
   depth: 2 mm               # seed 002: L_z = d (the force is per this depth)
   obstacles:
-    - {shape: circle, centre: [30.1 mm, 20 mm], diameter: 2 mm}   # seed 002: d = 0.002 m, on the axis
+    - {shape: circle, centre: [30.1 mm, 40 mm], diameter: 2 mm}   # seed 002: d = 0.002 m, on the axis
 
 boundaries:
   left: {type: wall, slip: true}    # seed 002: symmetry (free-slip) sides

@@ -4,10 +4,13 @@
 Usage: /usr/bin/python3 scripts/gas_wake_plots.py DIR
 
 DIR holds what build/tests/gas/gas_wake_tool writes:
-  wake_re40_fields.csv  the cell fields of a run (7th argument of the tool), e.g.
-      gas_wake_tool 40 20 30 10 20 auto DIR/wake_re40_fields.csv
+  wake_re40_fields.csv  the cell fields of a run (7th argument of the tool), e.g. the
+      test's case: WAKE_CFL=4 WAKE_STEADY=3e-4 gas_wake_tool 40 16 60 20 15 auto DIR/wake_re40_fields.csv
   convergence.txt       the RESULT lines of the convergence study (stdout of the tool), at
-      Re = 20 and 40 and several D/dx in one domain
+      Re = 20 and 40 and D/dx = 10, 20, 40 in one domain:
+      WAKE_CFL=4 WAKE_STEADY=3e-4 gas_wake_tool RE N 15 5 10 auto
+  test_domain.txt       RESULT lines in the test's domain at D/dx = 10 and 16:
+      WAKE_CFL=4 WAKE_STEADY=3e-4 gas_wake_tool RE N 60 20 15 auto
 Writes docs/figures/gas_wake_re40.png and docs/figures/gas_wake_convergence.png.
 """
 import os
@@ -31,6 +34,12 @@ def wake_figure(path):
     xs, ys = np.unique(data["x"]), np.unique(data["y"])
     shape = (len(ys), len(xs))
     grid = {k: data[k].reshape(shape) for k in ("ux", "uy", "vorticity", "inside")}
+    # the CSV has 6 digits: rebuild the uniform cell centres
+    xs, ys = np.linspace(xs[0], xs[-1], len(xs)), np.linspace(ys[0], ys[-1], len(ys))
+    if grid["inside"][:, 0].any():  # the half channel x >= 0 of the tests: mirror about the axis x = 0
+        sign = {"ux": -1.0, "uy": 1.0, "vorticity": -1.0, "inside": 1.0}
+        grid = {k: np.hstack([sign[k] * a[:, ::-1], a]) for k, a in grid.items()}
+        xs = np.concatenate([-xs[::-1], xs])
     # the cylinder is the obstacle mask's centroid; D from its area
     inside = grid["inside"] > 0.5
     X, Y = np.meshgrid(xs, ys)
@@ -76,29 +85,37 @@ def richardson(n, f):
     return p, f3 + (f3 - f2) / ((n3 / n2) ** p - 1.0)
 
 
-def convergence_figure(path):
-    rows = results(path)
-    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8))
-    for ax, key, label, index in ((axes[0], "CD", "C_D", 0), (axes[1], "L", "L / D", 1)):
+def convergence_figure(path, test_path):
+    rows, test = results(path), results(test_path)
+    fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.9))
+    ax = axes[0]  # discretisation error against the Richardson limit, log-log
+    for key, label, marker in (("CD", "C_D", "o"), ("L", "L/D", "s")):
         for re_, colour in ((20, "C0"), (40, "C3")):
-            sel = sorted((r["n"], r[key]) for r in rows if r["re"] == re_)
-            if not sel:
-                continue
-            n, f = map(np.array, zip(*sel))
-            ax.plot(n, f, "o-", color=colour, label=f"Re = {re_}")
-            if len(n) >= 3:
-                p, f_inf = richardson(n, f)
-                ax.axhline(f_inf, color=colour, ls=":", lw=1, label=f"Richardson (p = {p:.2f}): {f_inf:.3f}")
-            ref = DENNIS_CHANG[re_][index]
-            ax.axhspan(0.95 * ref, 1.05 * ref, color=colour, alpha=0.12)
-            ax.axhline(ref, color=colour, ls="--", lw=1, label=f"Dennis & Chang {ref} (band ±5 %)")
-        ax.set_xscale("log", base=2)
-        ax.set_xlabel("D / Δx")
-        ax.set_ylabel(label)
-        ax.legend(fontsize=7)
+            n, f = map(np.array, zip(*sorted((r["n"], r[key]) for r in rows if r["re"] == re_)))
+            p, f_inf = richardson(n, f)
+            ax.loglog(n, np.abs(f - f_inf) / f_inf, marker + "-", color=colour,
+                      label=f"{label}, Re = {re_} (p = {p:.1f})", mfc="none" if key == "L" else colour)
+    n_ref = np.array([10.0, 40.0])
+    ax.loglog(n_ref, 0.05 * (n_ref / 10.0) ** -1, "k:", lw=1, label="first order")
+    ax.loglog(n_ref, 0.02 * (n_ref / 10.0) ** -2, "k--", lw=1, label="second order")
+    ax.set_xlabel("D / Δx")
+    ax.set_ylabel("|f − f_Richardson| / f")
     w = rows[0]
-    fig.suptitle(f"Cylinder wake, free-slip channel {w['width']:g} D wide, inflow {w['up']:g} D, "
-                 f"outflow {w['down']:g} D", fontsize=10)
+    ax.set_title(f"grid convergence (channel {w['width']:g} D, inflow {w['up']:g} D)", fontsize=9)
+    ax.legend(fontsize=7)
+    ax = axes[1]  # the test's domain against Dennis & Chang
+    for key, index, marker in (("CD", 0, "o"), ("L", 1, "s")):
+        for re_, colour in ((20, "C0"), (40, "C3")):
+            n, f = map(np.array, zip(*sorted((r["n"], r[key]) for r in test if r["re"] == re_)))
+            ax.plot(n, f / DENNIS_CHANG[re_][index], marker + "-", color=colour,
+                    mfc="none" if key == "L" else colour, label=f"{'C_D' if key == 'CD' else 'L/D'}, Re = {re_}")
+    ax.axhspan(0.95, 1.05, color="0.85", label="±5 % (the test)")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xlabel("D / Δx")
+    ax.set_ylabel("value / Dennis & Chang (1970)")
+    t = test[0]
+    ax.set_title(f"test domain (channel {t['width']:g} D, inflow {t['up']:g} D, outflow {t['down']:g} D)", fontsize=9)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(FIG, "gas_wake_convergence.png"), dpi=130)
 
@@ -106,4 +123,4 @@ def convergence_figure(path):
 if __name__ == "__main__":
     directory = sys.argv[1]
     wake_figure(os.path.join(directory, "wake_re40_fields.csv"))
-    convergence_figure(os.path.join(directory, "convergence.txt"))
+    convergence_figure(os.path.join(directory, "convergence.txt"), os.path.join(directory, "test_domain.txt"))

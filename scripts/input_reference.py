@@ -30,7 +30,7 @@ VARIANTS = [
     ("inputs/base_case.yaml", ["boundaries.left.type=periodic", "boundaries.right.type=periodic"]),
     ("inputs/cylinder_wake_re40.yaml", []),
     ("inputs/cylinder_wake_re40.yaml",
-     ["geometry.obstacles=[{shape: rectangle, centre: [30.1 mm, 20 mm], size: [2 mm, 1 mm]}]"]),
+     ["geometry.obstacles=[{shape: rectangle, centre: [30.1 mm, 40 mm], size: [2 mm, 1 mm]}]"]),
 ]
 
 HEADER = """# Input reference
