@@ -3,13 +3,15 @@
 # GasWake.Re40DragAndRecirculationMatchDennisChang runs the same flow in units D = U = 1).
 # The seed 002 cylinder (D = 2 mm) in air, at the speed that gives Re = 40, in a channel
 # 30 D wide with free-slip sides (the seed's symmetry sides), the cylinder 20 D above the
-# inlet and 15 D below the outlet (an inlet 10 D upstream would raise C_D by 3 %: sec. 8.7). The channel is vertical (flow in +y, the riser's
-# orientation), so no new boundary types are needed: inlet below, outlet above.
+# inlet and 15 D below the outlet (an inlet 10 D upstream would raise C_D by 3 %: sec. 8.7).
+# The channel is vertical (flow in +y, the riser's orientation), so no new boundary types are
+# needed: inlet below, outlet above.
 # The run marches to the steady state (t = 80 D/U) in 533 steps of CFL 1.5 on 301 x 350
-# cells (D/dx = 10); about 5 min on one loaded core. Outputs: the force on the cylinder in
+# cells (D/dx = 10); 10 min on one loaded core (592 s). Outputs: the force on the cylinder in
 # run.h5 /time_series/obstacle_0_force_{x,y} (drag along y: C_D = F_y / (0.5 rho U^2 D depth)
-# = CDRUN here at D/dx = 10, 2.5 % above the grid-converged value; Dennis & Chang 1970: 1.52),
-# the velocity, vorticity and obstacle mask fields (run.xmf for ParaView).
+# = 1.586 at the end, of which about 2.5 % is the resolution D/dx = 10 (the test's D/dx = 16
+# in a 60 D channel gives 1.542; Dennis & Chang 1970: 1.52), the velocity, vorticity and
+# obstacle mask fields (run.xmf for ParaView).
 # Run: build/app/riser run inputs/cylinder_wake_re40.yaml --out runs/cylinder_wake_re40
 
 run:
