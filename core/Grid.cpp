@@ -30,7 +30,9 @@ Grid Grid::fromYaml(const Node& geometry, double default_depth) {
   const double depth = geometry.quantity("depth", "m", default_depth, Range::positive(),
                                          "slab depth across z (default: one particle diameter, seed 000's pseudo-3D monolayer, sec. 2.2; "
                                          "deeper slabs hold particles in 3D)");
-  return uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
+  Grid g = uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);
+  g.obstacles = readObstacles(geometry, width, height, g.dx, g.dy);
+  return g;
 }
 
 int Grid::column(double x) const { return std::clamp(static_cast<int>(x / dx), 0, nx - 1); }
