@@ -87,7 +87,10 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"geometry.depth=6 um"}, {"agglomeration.tracking.break_separation", "set it to 0"}},
         Bad{{"collision.subcells=[2, 2, 3]"}, {"collision.subcells", "one layer"}},
         Bad{{"collision.subcells=[2, 2, 3, 1]"}, {"collision.subcells", "[sx, sy, sz]"}},
-        Bad{{"boundaries.front_back.type=open"}, {"boundaries.front_back.type", "wall, periodic"}}),
+        Bad{{"boundaries.front_back.type=open"}, {"boundaries.front_back.type", "wall, periodic"}},
+        // Issue #22: parcels have no contacts with obstacles yet, so they may not meet one.
+        Bad{{"geometry.obstacles=[{shape: circle, centre: [5 mm, 20 mm], diameter: 2 mm}]"},
+            {"geometry.obstacles", "do not collide with obstacles"}}),
     [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
       std::string name;
       for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
