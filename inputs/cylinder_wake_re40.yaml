@@ -58,4 +58,4 @@ particles:                  # none enter and none start in the domain
   time_step: 1e-4 s         # a whole fraction of gas.time_step (Case::substeps)
 
 collision: {model: none}
-agglomeration: {model: none}
+agglomeration: {model: none, tracking: {enabled: false}}   # no particles, so no bonds to track
