@@ -1,14 +1,19 @@
 #include "core/RunOutput.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <stdexcept>
+
+#include "core/FileErrors.hpp"
 
 namespace riser::core {
 namespace fs = std::filesystem;
@@ -20,6 +25,9 @@ constexpr const char* FINAL = "run.h5";
 /// so the groups are made ahead, but not all of them: a long run with frequent snapshots would
 /// spend minutes and tens of MB on thousands of empty groups (10 000 took 95 s in h5py).
 constexpr std::size_t SNAPSHOT_BATCH = 32;
+/// Room kept free in run.h5.partial beyond every sample for finish() to record the status
+/// of a run that could write no more: a few attributes, far less than this.
+constexpr std::uint64_t FINISH_ROOM = 64 * 1024;
 
 std::string isoNow() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -46,14 +54,35 @@ std::string toString(RunStatus status) {
 
 void writeFileAtomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  std::error_code renamed;
+  if (out) fs::rename(tmp, path, renamed);
+  if (!out || renamed) {
+    // Keep what `path` held, and leave no partial temporary beside it (a full disk has no
+    // room for litter).
+    const int error = errno;
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw WriteError(fmt::format("cannot write {}: {}", path.string(),
+                                 renamed ? renamed.message() : std::strerror(error)));
   }
-  fs::rename(tmp, path);
+}
+
+void prepareOutputDirectory(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error)
+    throw BadFile(fmt::format("cannot create the output directory {}: {}", dir.string(), error.message()));
+  const fs::path probe = dir / fmt::format(".riser-write-check.{}", ::getpid());
+  const int fd = ::open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw BadFile(
+        fmt::format("cannot write in the output directory {}: {}", dir.string(), std::strerror(errno)));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 RunOutput::RunOutput(const fs::path& dir, const Grid& grid, bool overwrite) : m_dir(dir), m_grid(grid) {
@@ -65,9 +94,10 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, bool overwrite) : m_
   }
   fs::remove(m_dir / FINAL);
   m_file = std::make_unique<h5::File>((m_dir / PARTIAL).string(), h5::Mode::CreateSwmr);
+  startReserving();
   const hid_t root = m_file->id();
   h5::setAttribute(root, "format", std::string_view("riser-dsmc run"));
-  h5::setAttribute(root, "format_version", std::int64_t{1});
+  h5::setAttribute(root, "format_version", RUN_FORMAT_VERSION);
   h5::setAttribute(root, "code_version", std::string_view(RISER_VERSION));
   h5::setAttribute(root, "status", std::string_view("running"));
   h5::setAttribute(root, "status_message", std::string_view(""));
@@ -81,8 +111,9 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
     : m_dir(dir), m_grid(grid) {
   m_lock = std::make_unique<RunLock>(m_dir);
   if (fs::exists(m_dir / FINAL)) fs::rename(m_dir / FINAL, m_dir / PARTIAL);
-  if (!fs::exists(m_dir / PARTIAL)) throw std::runtime_error(m_dir.string() + " holds no run.h5 to continue");
+  if (!fs::exists(m_dir / PARTIAL)) throw BadFile(m_dir.string() + " holds no run.h5 to continue");
   m_file = std::make_unique<h5::File>((m_dir / PARTIAL).string(), h5::Mode::WriteSwmr);
+  startReserving();
   const hid_t root = m_file->id();
   h5::setAttribute(root, "status", std::string_view("running"));
   h5::setAttribute(root, "status_message", std::string_view("restarted from a checkpoint"));
@@ -90,7 +121,7 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
     for (const auto& name : h5::members(root, group)) {
       auto set = h5::Appendable::open(root, group + "/" + name);
       if (set.frames() < frames)
-        throw std::runtime_error(group + "/" + name + " is shorter than the checkpoint");
+        throw BadFile(h5Path().string() + ": " + group + "/" + name + " is shorter than the checkpoint");
       set.truncate(frames);
       list.emplace_back(name, std::move(set));
     }
@@ -138,7 +169,43 @@ RunOutput::~RunOutput() {
   }
 }
 
-fs::path RunOutput::h5Path() const { return m_dir / (m_finished ? FINAL : PARTIAL); }
+fs::path RunOutput::h5Path() const { return m_dir / (m_renamed ? FINAL : PARTIAL); }
+
+void RunOutput::startReserving() {
+  m_reserve = std::make_unique<SpaceReserve>(m_dir / PARTIAL);
+  m_flushed_end = m_file->allocatedEnd();
+  m_reserve->ensure(m_flushed_end, FINISH_ROOM);  // a disk already full stops the run before it starts
+}
+
+void RunOutput::room(std::uint64_t bytes) {
+  // Beyond the data, a flush adds metadata (chunk indexes grow by blocks that double in
+  // size now and then): twice the most one flush has added so far, and room for finish().
+  const std::uint64_t margin = FINISH_ROOM + 2 * m_overhead;
+  m_reserve->ensure(m_file->allocatedEnd() + m_unflushed, bytes + margin);
+  m_unflushed += bytes;
+}
+
+void RunOutput::flushFile() {
+  m_file->flush();
+  const std::uint64_t end = m_file->allocatedEnd();
+  const std::uint64_t growth = end > m_flushed_end ? end - m_flushed_end : 0;
+  m_overhead = std::max(m_overhead, growth > m_unflushed ? growth - m_unflushed : 0);
+  m_flushed_end = end;
+  m_unflushed = 0;
+}
+
+template <class Write>
+void RunOutput::guarded(Write&& write) {
+  if (m_damaged) throw WriteError("cannot write " + (m_dir / PARTIAL).string() + ": an earlier write failed");
+  try {
+    write();
+  } catch (const h5::Error& e) {
+    // A write HDF5 could not complete leaves the file in a state it may not reopen: it is
+    // left as it is, never renamed to run.h5 (finish()).
+    m_damaged = true;
+    throw WriteError("cannot write " + (m_dir / PARTIAL).string() + ": " + e.what());
+  }
+}
 std::size_t RunOutput::fieldFrames() const { return m_frame_times.size(); }
 
 void RunOutput::writeGrid() {
@@ -248,8 +315,13 @@ void RunOutput::reopenAsPlainWriter() {
 }
 
 void RunOutput::appendSeries(double time, const std::map<std::string, double>& values) {
-  seal();
+  guarded([&] { seal(); });
   if (values.size() != m_series.size() - 1) throw std::logic_error("appendSeries: wrong number of series");
+  room(m_series.size() * sizeof(double));
+  guarded([&] { writeSeries(time, values); });
+}
+
+void RunOutput::writeSeries(double time, const std::map<std::string, double>& values) {
   for (auto& [name, set] : m_series) {
     if (name == "time") {
       set.append(time);
@@ -262,8 +334,13 @@ void RunOutput::appendSeries(double time, const std::map<std::string, double>& v
 }
 
 void RunOutput::appendFields(double time, const std::map<std::string, std::span<const double>>& fields) {
-  seal();
+  guarded([&] { seal(); });
   if (fields.size() != m_fields.size() - 1) throw std::logic_error("appendFields: wrong number of fields");
+  room(sizeof(double) * (1 + (m_fields.size() - 1) * m_grid.cells()));
+  guarded([&] { writeFields(time, fields); });
+}
+
+void RunOutput::writeFields(double time, const std::map<std::string, std::span<const double>>& fields) {
   for (auto& [name, set] : m_fields) {
     if (name == "time") {
       set.append(time);
@@ -305,21 +382,28 @@ void RunOutput::makeRoomForSnapshot() {
 }
 
 void RunOutput::appendParcels(double time, const std::vector<ParcelColumn>& columns) {
-  seal();
+  guarded([&] { seal(); });
   requirePlanned(time, columns);
-  makeRoomForSnapshot();
-  const std::string group = fmt::format("parcels/frame_{}", m_parcel_frames);
-  for (const auto& c : columns) h5::Appendable::open(m_file->id(), group + "/" + c.name).append(c.values);
-  // A reader takes /parcels/time as the list of complete snapshots, so the columns reach
-  // the disk before the time that announces them.
-  m_file->flush();
-  m_parcel_times.append(time);
+  std::uint64_t bytes = sizeof(double);
+  for (const auto& c : columns) bytes += c.values.size_bytes();
+  room(bytes);
+  guarded([&] {
+    makeRoomForSnapshot();
+    const std::string group = fmt::format("parcels/frame_{}", m_parcel_frames);
+    for (const auto& c : columns) h5::Appendable::open(m_file->id(), group + "/" + c.name).append(c.values);
+    // A reader takes /parcels/time as the list of complete snapshots, so the columns reach
+    // the disk before the time that announces them.
+    flushFile();
+    m_parcel_times.append(time);
+  });
   ++m_parcel_frames;
 }
 
 void RunOutput::flush() {
-  seal();
-  m_file->flush();
+  guarded([&] {
+    seal();
+    flushFile();
+  });
   // The sidecar lists every frame, so rewriting it is O(frames): at most every 30 s of
   // wall time while running (ParaView users re-open it), and always at finish().
   const auto now = std::chrono::steady_clock::now();
@@ -350,6 +434,32 @@ void RunOutput::dropUnreachedSnapshots() {
 
 void RunOutput::finish(RunStatus status, const std::string& message) {
   if (m_finished) return;
+  m_finished = true;
+  if (m_damaged) {
+    // Nothing more goes into a file whose write failed, and it keeps its temporary name:
+    // a run.h5 is always a file HDF5 reads. The last checkpoint is unaffected.
+    m_file.reset();
+    m_reserve.reset();
+    m_lock.reset();
+    return;
+  }
+  guarded([&] { recordStatus(status, message); });
+  m_reserve.reset();  // gives back the room reserved beyond the end
+  fs::rename(m_dir / PARTIAL, m_dir / FINAL);
+  m_renamed = true;
+  try {
+    writeXdmf(FINAL);
+  } catch (const WriteError&) {
+    // A sidecar still naming run.h5.partial would point ParaView at a file that is gone.
+    std::error_code ignored;
+    fs::remove(m_dir / "run.xmf", ignored);
+    m_lock.reset();
+    throw;
+  }
+  m_lock.reset();
+}
+
+void RunOutput::recordStatus(RunStatus status, const std::string& message) {
   // SWMR allows no attribute change or deletion: take the file back as a plain writer.
   if (m_swmr) reopenAsPlainWriter();
   m_series.clear();
@@ -360,10 +470,6 @@ void RunOutput::finish(RunStatus status, const std::string& message) {
   dropUnreachedSnapshots();
   m_file->close();
   m_file.reset();
-  fs::rename(m_dir / PARTIAL, m_dir / FINAL);
-  m_finished = true;
-  writeXdmf(FINAL);
-  m_lock.reset();
 }
 
 void RunOutput::writeXdmf(const std::string& h5_name) const {

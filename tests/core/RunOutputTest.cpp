@@ -285,7 +285,8 @@ TEST(RunOutput, ARunOfTheOldFormatContinuesWithoutSwmr) {
   const Grid grid = Grid::uniform(4, 3, 0.04, 0.03, 1e-6);
   fs::create_directories(dir);
   {
-    h5::File f((dir / "run.h5").string(), h5::Mode::Create);
+    // HDF5's default format, as riser wrote before it used SWMR.
+    const h5::Handle f(H5Fcreate((dir / "run.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     h5::Appendable time(f.id(), "time_series/time", {}, "s"),
         parcels(f.id(), "time_series/parcels", {}, "count");
     h5::Appendable ftime(f.id(), "fields/time", {}, "s"), sf(f.id(), "fields/solids_fraction", {3, 4}, "1");
