@@ -1,5 +1,5 @@
 riser_add_test(app_tests
-  SOURCES CaseTest.cpp SimulationTest.cpp SweepTest.cpp CliTest.cpp ParticlePathsTest.cpp
+  SOURCES CaseTest.cpp SimulationTest.cpp SweepTest.cpp CliTest.cpp ParticlePathsTest.cpp CorruptFilesTest.cpp ConcurrencyTest.cpp
   LIBS riser_app
   LABELS app
   TIMEOUT 900)
