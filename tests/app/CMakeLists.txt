@@ -76,3 +76,14 @@ target_compile_definitions(app_tracer_tests PRIVATE RISER_BINARY="$<TARGET_FILE:
 add_dependencies(app_tracer_tests riser)
 add_test(NAME TracerChannel.WallColumnsKeepTheInletConcentration COMMAND app_tracer_tests)
 set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200 ENVIRONMENT "${RISER_TEST_ENV}")
+
+# Issue #24, faults while writing: a file-size limit, a full disk (a tmpfs in a private mount
+# namespace) on run.h5 and on checkpoint.h5, a disk that cannot reserve space ahead (the
+# fallocate shim below), unusable output directories.
+add_library(riser_no_fallocate MODULE no_fallocate.c)
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.WriteFaults
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/write_faults.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_faults $<TARGET_FILE:riser_no_fallocate>)
+  set_tests_properties(App.WriteFaults PROPERTIES LABELS "app" TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
