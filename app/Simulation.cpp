@@ -31,7 +31,7 @@ std::vector<double> snapshotTimes(long first, long last, long every, double dt) 
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
     {"x", "m"},   {"y", "m"},           {"u", "m/s"},
     {"v", "m/s"}, {"w", "m/s"},         {"diameter", "m"},
-    {"id", "1"},  {"agglomerate", "1"}, {"size_distribution", "1"}};
+    {"id", "1"},  {"agglomerate", "1"}, {"size_distribution", "1", false}};
 
 }  // namespace
 

@@ -375,8 +375,9 @@ Appendable::Appendable(hid_t loc, const std::string& name, const std::vector<hsi
     max_dims.push_back(d);
     chunk.push_back(d);
   }
-  // Time series (scalar frames) are chunked by 1024 samples, fields frame by frame.
-  if (frame_dims.empty()) chunk[0] = 1024;
+  // Scalar frames (time series) and short rows (positions x, y) are chunked by about 1024
+  // values; fields frame by frame, each frame one chunk (frameOffset).
+  if (frame_dims.size() < 2) chunk[0] = std::max<hsize_t>(1, 1024 / m_frame_size);
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
                      "create dataspace"));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));

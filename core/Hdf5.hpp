@@ -151,7 +151,7 @@ class Appendable {
   hsize_t frames() const { return m_frames; }
   bool valid() const { return m_dataset.valid(); }
   /// Byte offset in the file of frame k, whose values (little-endian doubles, row-major) are
-  /// stored contiguously there: each frame of a dataset of array frames is one unfiltered
+  /// stored contiguously there: each frame of a dataset of 2-D frames is one unfiltered
   /// chunk, which HDF5 never moves. Valid once the frame has been flushed; lets a reader
   /// that cannot use HDF5 (ParaView's XDMF reader on a file in SWMR mode) read the frame.
   std::uint64_t frameOffset(hsize_t k) const;

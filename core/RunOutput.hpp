@@ -49,6 +49,9 @@ void prepareOutputDirectory(const std::filesystem::path& dir);
 struct ColumnSpec {
   std::string name;
   std::string units;
+  /// One value per parcel (shown on the parcels in run.xmf); false for a column of another
+  /// length, such as a size distribution. The parcels' positions are the columns x and y.
+  bool per_parcel = true;
 };
 
 /// One named column of a parcel snapshot, with its values.
@@ -162,12 +165,22 @@ class RunOutput {
   /// Leaves SWMR mode: closes the file and reopens it as a plain writer, datasets included.
   void reopenAsPlainWriter();
   void dropUnreachedSnapshots();
-  /// File offsets of the field frames not located yet (for run.xmf while running).
+  /// File offsets of the field frames not located yet (for run.xmf).
   void locateFrames();
-  /// run.xmf for the frames written. While the file is in SWMR mode ParaView's HDF5 would
-  /// refuse to open it, so the fields are referenced as raw binary at their file offsets
-  /// (frameOffset); otherwise as HDF5 datasets of `h5_name`.
+  /// run.xmf for the frames written: the fields as raw bytes of `h5_name` at their chunks'
+  /// offsets (frameOffset); when the file is out of SWMR mode, the parcel snapshots too, as
+  /// HDF5 datasets.
   void writeXdmf(const std::string& h5_name) const;
+  /// Column `name` of a snapshot, or nullptr.
+  static const ParcelColumn* column(const std::vector<ParcelColumn>& columns, const std::string& name);
+  /// True if the planned snapshots have columns x and y: their parcels are drawn in run.xmf.
+  bool snapshotsHavePositions() const;
+  /// A snapshot's positions as rows (x, y) and the point numbers they need, for run.xmf.
+  void writePoints(const std::string& group, std::span<const double> x, std::span<const double> y);
+  /// The temporal collection of field frames of run.xmf.
+  std::string fieldsXdmf(const std::string& h5_name) const;
+  /// The temporal collection of parcel snapshots of run.xmf (points with their columns).
+  std::string parcelsXdmf(const std::string& h5_name) const;
 
   std::filesystem::path m_dir;
   Grid m_grid;
@@ -181,7 +194,9 @@ class RunOutput {
   std::vector<std::pair<std::string, h5::Appendable>> m_fields;  // "time" first, then fields
   std::vector<std::string> m_field_names;
   std::vector<double> m_frame_times;  // kept for the XDMF sidecar after the file is closed
-  std::vector<std::vector<std::uint64_t>> m_frame_offsets;  // [frame][field], while in SWMR mode
+  std::vector<double> m_snapshot_times;          // of the parcel snapshots written, for the sidecar
+  std::vector<std::uint64_t> m_snapshot_points;  // parcels drawn in run.xmf (0: none, or no xy)
+  std::vector<std::vector<std::uint64_t>> m_frame_offsets;  // [frame][field], for run.xmf
   std::chrono::steady_clock::time_point m_xdmf_written{};
   std::size_t m_xdmf_frames = 0;
   h5::Appendable m_parcel_times;

@@ -87,3 +87,25 @@ if(SYSTEM_PYTHON3)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_faults $<TARGET_FILE:riser_no_fallocate>)
   set_tests_properties(App.WriteFaults PROPERTIES LABELS "app" TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
 endif()
+
+# Issue #24, repeated kills: the quickstart killed with SIGKILL at three random (seeded, printed)
+# moments and restarted each time equals an uninterrupted run bit for bit (45 s on 2 cores,
+# the reference running beside it): labels app and long.
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.RepeatedKillsChangeNothing
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/repeated_kills.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/repeated_kills)
+  set_tests_properties(App.RepeatedKillsChangeNothing PROPERTIES LABELS "app;long" TIMEOUT 1800 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
+
+# Issue #24, ParaView for real: run.xmf of a DSMC and a DEM run opened by pvpython (under
+# xvfb-run), fields and parcels checked against run.h5, a PNG of the solids fraction (label
+# paraview; scripts/setup.sh installs ParaView when RISER_WITH_PARAVIEW=1, as .ci/run sets).
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.ParaViewReadsRunXmf
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/paraview_test.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
+  set_tests_properties(App.ParaViewReadsRunXmf PROPERTIES LABELS "paraview" TIMEOUT 900 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
