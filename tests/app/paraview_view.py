@@ -17,6 +17,8 @@ from vtk.numpy_interface import dataset_adapter as dsa
 
 def leaves(data):
     """The datasets of a composite data object (fields and parcels), in order."""
+    if not data.IsA("vtkCompositeDataSet"):
+        return [data]
     found = []
     iterator = data.NewIterator()
     iterator.InitTraversal()

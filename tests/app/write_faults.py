@@ -85,7 +85,7 @@ class Faults:
                    PRELOAD=preload or "")
         r = subprocess.run(["unshare", "-Urm", "sh", "-c", SMALL_DISK, "sh", self.riser, "run", self.config,
                             "--out", out] + args, capture_output=True, text=True, env=env)
-        assert r.returncode < 90, f"could not set up the small disk ({r.returncode}):\n{r.stderr}"
+        assert r.returncode not in (90, 91), f"could not set up the small disk:\n{r.stderr}"
         return r, copy
 
     def reference(self, args):
