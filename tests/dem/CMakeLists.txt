@@ -12,5 +12,6 @@ target_compile_definitions(dem_verify PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE
 # (riser_add_test sets one label; see tests/CMakeLists.txt).
 add_executable(dem_long_tests test_long.cpp)
 target_link_libraries(dem_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
+# 413 s measured at load 7-12 on 2 cores, so the limit leaves room for a loaded machine.
 add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
-set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 480 ENVIRONMENT "${RISER_TEST_ENV}")
+set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
