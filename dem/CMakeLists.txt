@@ -7,6 +7,7 @@ add_library(riser_dem
   LinearSpringDashpot.cpp
   HertzMindlin.cpp
   DemParams.cpp
+  NeighbourList.cpp
   DemStep.cpp
   DemPhase.cpp
 )

@@ -19,7 +19,10 @@ DemParams DemParams::fromYaml(const core::Node& c) {
                                  "dt = fraction * Rayleigh time");
   p.impact_speed = c.quantity("impact_speed", "m/s", p.impact_speed, core::Range::positive(),
                               "largest expected impact speed (Hertz t_c falls with speed)");
-  p.cell_size = c.quantity("cell_size", "m", 0.0, core::Range::nonNegative(), "neighbour cells; 0 = automatic");
+  p.cell_size = c.quantity("cell_size", "m", 0.0, core::Range::nonNegative(),
+                           "smallest neighbour cell; 0 = automatic (list range or spacing)");
+  p.skin = c.number("neighbour_skin", p.skin, core::Range::closed(0.001, 2.0),
+                    "Verlet skin of the neighbour list, in largest particle diameters (speed only)");
   return p;
 }
 

@@ -93,13 +93,15 @@ void DemPhase::setDrag(double dt) {
   m_exchange.time += dt;
 }
 
-bool DemPhase::freeSpot(double x, double y, double d, const std::vector<std::size_t>& near) const {
+bool DemPhase::freeSpot(double x, double y, double z, double d, const std::vector<std::size_t>& near) const {
   const particles::Parcels& p = m_phase.parcels();
   for (std::size_t k : near) {
     double dx = p.x()[k] - x;
     if (m_sides.periodicX()) dx -= m_grid.width * std::round(dx / m_grid.width);
+    double dz = p.z()[k] - z;  // 0 in a monolayer
+    if (m_sides.periodicZ()) dz -= m_grid.depth * std::round(dz / m_grid.depth);
     const double dy = p.y()[k] - y, reach = 0.5 * (d + p.diameter()[k]);
-    if (dx * dx + dy * dy < reach * reach) return false;
+    if (dx * dx + dy * dy + dz * dz < reach * reach) return false;
   }
   return true;
 }
@@ -127,10 +129,16 @@ void DemPhase::inject(double dt_gas) {
       // Clear of soft lateral walls: a particle placed into a wall would be shot out.
       const double x = walls ? r + (m_grid.width - d) * rng.uniform() : m_grid.width * rng.uniform();
       const double y = band * rng.uniform();
-      if (!freeSpot(x, y, d, near)) continue;
+      // Across a deeper slab: uniform, clear of front/back walls (a monolayer: the mid-plane,
+      // and no draw, so its random sequence is what it was before z existed).
+      const double z = m_phase.planar() ? 0.5 * m_grid.depth
+                       : m_sides.periodicZ() ? m_grid.depth * rng.uniform()
+                                             : r + (m_grid.depth - d) * rng.uniform();
+      if (!freeSpot(x, y, z, d, near)) continue;
       particles::ParcelState s;
       s.x = x;
       s.y = y;
+      s.z = z;
       s.v = inlet.velocity;
       s.diameter = d;
       s.density = m_params.density;

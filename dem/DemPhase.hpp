@@ -63,8 +63,8 @@ class DemPhase final : public particles::ParticlePhase {
   void setDrag(double dt);
   /// Adds the particles entering through the inlet during dt_gas.
   void inject(double dt_gas);
-  /// True if a particle of diameter d at (x, y) overlaps none of `near` (indices) nor a wall.
-  bool freeSpot(double x, double y, double d, const std::vector<std::size_t>& near) const;
+  /// True if a particle of diameter d at (x, y, z) overlaps none of `near` (indices) nor a wall.
+  bool freeSpot(double x, double y, double z, double d, const std::vector<std::size_t>& near) const;
 
   core::Grid m_grid;
   core::Boundaries m_sides;

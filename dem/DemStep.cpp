@@ -68,12 +68,11 @@ DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)) {
     throw std::invalid_argument("DemStep: periodic sides must come in pairs");
   m_counters.resize(m_setup.grid.cells());
   chooseTimeStep();
-  // Contacts, cell lists and walls are in the plane: a deeper slab holds one layer of
-  // centres on its mid-plane (a 2D disk gas, docs/dem.md), with the slab's volume for porosity.
-  if (!particles::oneLayer(m_setup.grid, m_setup.reference_diameter))
-    spdlog::warn("DEM: every centre lies on the mid-plane of the {:g} m deep slab (one layer of {:g} m "
-                 "spheres, a 2D disk gas; 3D DEM is not built yet)",
-                 m_setup.grid.depth, m_setup.reference_diameter);
+  // One layer (depth <= d): centres on the mid-plane, in-plane normals (a 2D disk gas for
+  // collisions, docs/dem.md); deeper: centres move in z between the front and back faces.
+  m_planar = particles::oneLayer(m_setup.grid, m_setup.reference_diameter);
+  const core::Grid& g = m_setup.grid;
+  m_box = {g.width, g.height, g.depth, px, py, !m_planar && m_setup.sides.periodicZ()};
 }
 
 void DemStep::chooseTimeStep() {
@@ -110,7 +109,12 @@ void DemStep::chooseTimeStep() {
 std::size_t DemStep::add(const DemParticle& particle) {
   particles::ParcelState s = particle.state;
   s.weight = 1.0;                       // DEM particles are resolved
-  s.z = 0.5 * m_setup.grid.depth;       // one layer on the mid-plane at any depth (DemStep())
+  if (m_planar) {
+    s.z = 0.5 * m_setup.grid.depth;     // one layer: on the mid-plane
+  } else if (!(s.z >= 0.0 && s.z <= m_setup.grid.depth)) {
+    throw std::invalid_argument("DemStep::add: z = " + std::to_string(s.z) + " m outside the slab [0, " +
+                                std::to_string(m_setup.grid.depth) + "] m");
+  }
   const std::size_t k = m_parcels.add(s);
   m_ox.push_back(particle.omega_x);
   m_oy.push_back(particle.omega_y);
@@ -118,6 +122,7 @@ std::size_t DemStep::add(const DemParticle& particle) {
   for (auto* f : {&m_fx, &m_fy, &m_fz, &m_tx, &m_ty, &m_tz, &m_ext_x, &m_ext_y}) f->push_back(0.0);
   m_max_diameter = std::max(m_max_diameter, s.diameter);
   m_forces_valid = false;
+  m_list.invalidate();  // new index, maybe a larger diameter
   ++m_balance.initial;
   return k;
 }
@@ -175,24 +180,27 @@ void DemStep::kick(double half_dt) {
 }
 
 void DemStep::drift(double dt) {
-  auto x = m_parcels.x(), y = m_parcels.y();
-  const auto u = m_parcels.u(), v = m_parcels.v();
+  auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
+  const auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
+  const bool move_z = !m_planar;  // one layer: z stays on the mid-plane, w only spins and slides
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
     x[k] += u[k] * dt;
     y[k] += v[k] * dt;
+    if (move_z) z[k] += w[k] * dt;
   }
 }
 
 void DemStep::applySides() {
   const core::Grid& g = m_setup.grid;
   const core::Boundaries& s = m_setup.sides;
-  auto x = m_parcels.x(), y = m_parcels.y();
+  auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
   m_remove.assign(m_parcels.size(), 0);
   bool any = false;
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
     if (s.periodicX()) x[k] -= g.width * std::floor(x[k] / g.width);
     if (s.periodicY()) y[k] -= g.height * std::floor(y[k] / g.height);
+    if (m_box.periodic_z) z[k] -= g.depth * std::floor(z[k] / g.depth);
     // Walls are soft (contact law); only open sides (inlet/outlet) let particles out.
     const bool out_bottom = y[k] < 0.0 && (s.bottom.kind == core::BoundaryKind::Inlet ||
                                             s.bottom.kind == core::BoundaryKind::Outlet);
@@ -207,21 +215,12 @@ void DemStep::applySides() {
     }
   }
   if (!any) return;
+  m_list.invalidate();  // indices shift
   m_parcels.removeFlagged(
       m_remove, {&m_ox, &m_oy, &m_oz, &m_fx, &m_fy, &m_fz, &m_tx, &m_ty, &m_tz, &m_ext_x, &m_ext_y});
 }
 
-std::size_t DemStep::cellOfPosition(double x, double y) const {
-  int cx = static_cast<int>(x / m_cw), cy = static_cast<int>(y / m_ch);
-  cx = std::clamp(cx, 0, m_ncx - 1);
-  cy = std::clamp(cy, 0, m_ncy - 1);
-  return static_cast<std::size_t>(cx) + static_cast<std::size_t>(m_ncx) * static_cast<std::size_t>(cy);
-}
-
-void DemStep::buildCells() {
-  // Cells at least one interaction range wide: every interacting pair is in the same or an
-  // adjacent cell. Counting sort of particle indices by cell; no allocation after growth.
-  const core::Grid& g = m_setup.grid;
+void DemStep::updateNeighbours() {
   // Reach beyond touching: the cohesive law's x_max, or an adhesive neck (JKR) that survives
   // to breakOverlap() < 0 (both grow with size: taken at the largest particle).
   m_range_extra = 0.0;
@@ -232,31 +231,9 @@ void DemStep::buildCells() {
     const PairProperties big = particlePair(m, m, 0.5 * m_max_diameter, 0.5 * m_max_diameter);
     m_range_extra = std::max(m_range_extra, -m_setup.contact->breakOverlap(big));
   }
-  // Dilute systems: cells of about one particle each, so the stencil does not visit (many)
-  // empty cells; dense systems: the interaction range.
-  const double per_particle = std::sqrt(g.width * g.height / static_cast<double>(std::max<std::size_t>(m_parcels.size(), 1)));
-  const double automatic = std::max(m_max_diameter + m_range_extra, std::min(per_particle, std::min(g.width, g.height) / 3.0));
-  const double range = m_setup.dem.cell_size > 0.0 ? std::max(m_setup.dem.cell_size, m_max_diameter + m_range_extra)
-                                                   : automatic;
-  m_ncx = std::max(1, static_cast<int>(g.width / range));
-  m_ncy = std::max(1, static_cast<int>(g.height / range));
-  if ((m_setup.sides.periodicX() && m_ncx < 3) || (m_setup.sides.periodicY() && m_ncy < 3))
-    throw std::invalid_argument("DemStep: a periodic direction needs at least 3 interaction ranges");
-  m_cw = g.width / m_ncx;
-  m_ch = g.height / m_ncy;
-  const std::size_t cells = static_cast<std::size_t>(m_ncx) * static_cast<std::size_t>(m_ncy);
-  const std::size_t n = m_parcels.size();
-  m_cell_start.assign(cells + 1, 0);
-  m_cell_of.resize(n);
-  m_cell_items.resize(n);
-  const auto x = m_parcels.x(), y = m_parcels.y();
-  for (std::size_t k = 0; k < n; ++k) {
-    m_cell_of[k] = static_cast<std::uint32_t>(cellOfPosition(x[k], y[k]));
-    ++m_cell_start[m_cell_of[k] + 1];
-  }
-  std::partial_sum(m_cell_start.begin(), m_cell_start.end(), m_cell_start.begin());
-  m_cursor.assign(m_cell_start.begin(), m_cell_start.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) m_cell_items[m_cursor[m_cell_of[k]]++] = static_cast<std::uint32_t>(k);
+  const NeighbourList::View view{m_parcels.x(), m_parcels.y(), m_parcels.z(), m_parcels.diameter()};
+  if (m_list.stale(m_box, view))
+    m_list.build(m_box, view, m_range_extra, m_setup.dem.skin * m_max_diameter, m_setup.dem.cell_size);
 }
 
 const Contact* DemStep::previous(std::uint64_t a, std::uint64_t b) const {
@@ -279,19 +256,20 @@ void DemStep::computeForces(double dt, bool count) {
     m_fy[k] = m * m_setup.gravity.y();
     m_fz[k] = m_tx[k] = m_ty[k] = m_tz[k] = 0.0;
   }
-  buildCells();
+  updateNeighbours();
   const core::Grid& g = m_setup.grid;
   for (std::size_t k = 0; k < n && count; ++k)
     ++m_counters.parcel_steps[g.index(g.column(m_parcels.x()[k]), g.row(m_parcels.y()[k]))];
   m_thread_contacts.resize(static_cast<std::size_t>(omp_get_max_threads()));
   for (auto& list : m_thread_contacts) list.clear();
-  const int cells = m_ncx * m_ncy;
+  const std::span<const NeighbourPair> pairs = m_list.pairs();
+  const std::size_t n_pairs = pairs.size();
   // Reads positions, velocities and m_contacts; writes only this thread's contact list.
 #pragma omp parallel
   {
     std::vector<Contact>& out = m_thread_contacts[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 8) nowait
-    for (int c = 0; c < cells; ++c) cellContacts(c % m_ncx, c / m_ncx, dt, out);
+#pragma omp for schedule(static) nowait
+    for (std::size_t k = 0; k < n_pairs; ++k) pairContact(pairs[k].i, pairs[k].j, dt, out);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) wallContacts(static_cast<std::uint32_t>(i), dt, out);
   }
@@ -301,25 +279,6 @@ void DemStep::computeForces(double dt, bool count) {
   applyContacts(count);
   m_contacts.swap(m_next);
   m_forces_valid = true;
-}
-
-void DemStep::cellContacts(int cx, int cy, double dt, std::vector<Contact>& out) const {
-  const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
-  // Half stencil: own cell (j after i) and the neighbours E, NW, N, NE.
-  static constexpr int OFFSETS[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const std::size_t c = static_cast<std::size_t>(cx + m_ncx * cy);
-  for (std::uint32_t a = m_cell_start[c]; a < m_cell_start[c + 1]; ++a) {
-    const std::uint32_t i = m_cell_items[a];
-    for (std::uint32_t b = a + 1; b < m_cell_start[c + 1]; ++b) pairContact(i, m_cell_items[b], dt, out);
-    for (const auto& o : OFFSETS) {
-      int nx = cx + o[0], ny = cy + o[1];
-      if (px) nx = (nx + m_ncx) % m_ncx;
-      if (py) ny = (ny + m_ncy) % m_ncy;
-      if (nx < 0 || nx >= m_ncx || ny < 0 || ny >= m_ncy) continue;
-      const std::size_t cn = static_cast<std::size_t>(nx + m_ncx * ny);
-      for (std::uint32_t b = m_cell_start[cn]; b < m_cell_start[cn + 1]; ++b) pairContact(i, m_cell_items[b], dt, out);
-    }
-  }
 }
 
 void DemStep::applyContacts(bool count) {
@@ -391,11 +350,13 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   if (id[i] > id[j]) std::swap(i, j);  // the spring belongs to (lower id, higher id)
   const core::Grid& grid = m_setup.grid;
   double dx = m_parcels.x()[j] - m_parcels.x()[i], dy = m_parcels.y()[j] - m_parcels.y()[i];
+  double dz = m_parcels.z()[j] - m_parcels.z()[i];  // 0 exactly in a monolayer
   if (m_setup.sides.periodicX()) dx -= grid.width * std::round(dx / grid.width);
   if (m_setup.sides.periodicY()) dy -= grid.height * std::round(dy / grid.height);
+  if (m_box.periodic_z) dz -= grid.depth * std::round(dz / grid.depth);
   const double r_i = 0.5 * m_parcels.diameter()[i], r_j = 0.5 * m_parcels.diameter()[j];
   const double reach = r_i + r_j + m_range_extra;
-  const double dist2 = dx * dx + dy * dy;
+  const double dist2 = dx * dx + dy * dy + dz * dz;
   if (dist2 >= reach * reach) return;
   const double dist = std::sqrt(dist2);
   const double overlap = r_i + r_j - dist;
@@ -408,7 +369,7 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   const bool bonded = (m_setup.cohesion && -overlap <= m_setup.cohesion->maxSeparation(geom)) ||
                       (touching && m_setup.contact->breakOverlap(pair) < 0.0);
   if (!touching && !bonded) return;
-  const Vec3 n(dx / dist, dy / dist, 0.0);  // from i to j
+  const Vec3 n(dx / dist, dy / dist, dz / dist);  // from i to j
   Contact c;
   c.a = id[i];
   c.b = id[j];
@@ -444,6 +405,11 @@ void DemStep::wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out
   if (s.right.kind == core::BoundaryKind::Wall) wallContact(i, 1, r - (g.width - x), Vec3(1, 0, 0), dt, out);
   if (s.bottom.kind == core::BoundaryKind::Wall) wallContact(i, 2, r - y, Vec3(0, -1, 0), dt, out);
   if (s.top.kind == core::BoundaryKind::Wall) wallContact(i, 3, r - (g.height - y), Vec3(0, 1, 0), dt, out);
+  // The front and back faces act once the centres move in z (a monolayer never reaches them).
+  if (m_planar || s.front_back.kind != core::BoundaryKind::Wall) return;
+  const double z = m_parcels.z()[i];
+  wallContact(i, 4, r - z, Vec3(0, 0, -1), dt, out);
+  wallContact(i, 5, r - (g.depth - z), Vec3(0, 0, 1), dt, out);
 }
 
 void DemStep::wallContact(std::uint32_t i, int side, double overlap, const Vec3& n, double dt,
@@ -592,11 +558,13 @@ void DemStep::save(hid_t group) const {
   h5::setAttribute(group, "time", m_time);
   h5::setCount(group, "particle_steps", m_step);
   h5::setCount(group, "forces_valid", m_forces_valid ? 1 : 0);
+  h5::setCount(group, "wall_sides", 6);  // WALL_KEY leaves room for six walls (issue #19)
 }
 
 void DemStep::restore(hid_t group) {
   namespace h5 = core::h5;
   m_parcels.restore(h5::openGroup(group, "parcels").id(), 0.5 * m_setup.grid.depth);
+  m_list.invalidate();  // rebuilt at the next step; it changes no result (NeighbourList.hpp)
   const h5::Handle side = h5::openGroup(group, "particle_state");
   for (const auto& [name, field] : sideFields(*this)) *field = h5::readArray(side.id(), name).data;
   m_max_diameter = 0.0;
@@ -615,6 +583,11 @@ void DemStep::restore(hid_t group) {
     c.touching = flags[k] & 1u, c.bonded = flags[k] & 2u, c.fresh = flags[k] & 4u, c.collided = flags[k] & 8u;
     for (int d = 0; d < 3; ++d) c.xi[d] = xi[3 * k + d], c.force[d] = force[3 * k + d], c.torque[d] = torque[3 * k + d];
   }
+  // Written before the front and back walls existed: wall keys then counted four sides from
+  // ~0 - 3. The same sides are now two keys higher.
+  if (!h5::hasAttribute(group, ".", "wall_sides"))
+    for (Contact& c : m_contacts)
+      if (c.b >= ~std::uint64_t{0} - 3) c.b -= 2;
   const h5::Handle counters = h5::openGroup(group, "counters");
   if (!h5::exists(counters.id(), "new_bonds")) {
     // Nor do its contacts say which pairs had touched (Contact::collided): both are needed.

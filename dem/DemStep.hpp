@@ -1,17 +1,21 @@
 #pragma once
 /// \file The soft-sphere DEM particle step (`collision: {model: dem}`), the resolved
 /// alternative to the DSMC collision path: every particle is real (weight 1), moves as a 3D
-/// sphere (velocity and angular velocity with three components) with its centre in the x-y
-/// plane of the slab, and interacts through a ContactLaw plus an optional cohesive force law.
+/// sphere (velocity and angular velocity with three components) and interacts through a
+/// ContactLaw plus an optional cohesive force law. In a slab of one layer (depth <= d, seed
+/// 000's monolayer) every centre stays on the mid-plane z = depth/2 and contacts have in-plane
+/// normals; in a deeper slab the centres move in z, contacts have the full 3D normal, and the
+/// front and back faces (boundaries.front_back) are soft walls (sides 4, 5) or periodic.
 ///
 /// One step (velocity Verlet, half-kick / drift / force / half-kick):
 ///   v += F dt / 2m, omega += T dt / 2I -> x += v dt -> periodic wrap, open sides remove ->
-///   cell list -> pair and wall contacts (new contact = one collision) -> second half-kick.
+///   neighbour list (rebuilt when stale) -> pair and wall contacts (new contact = one
+///   collision) -> second half-kick.
 /// Forces at the end of a step are kept for the first half-kick of the next, so a step
 /// costs one force evaluation. The contact list is sorted by (id_lo, id_hi) and carries the
 /// tangential spring from step to step; nothing allocates once the buffers have grown.
 ///
-/// OpenMP: threads share the neighbour cells; each pair (half stencil) is evaluated once
+/// OpenMP: threads share the listed pairs (NeighbourList); each pair is evaluated once
 /// and written as a contact record (force, torque) into its thread's list, never into the
 /// particles. The lists are merged and sorted by (id_lo, id_hi), and the forces are added
 /// to the particles in that order, so every sum has a fixed order and the result is
@@ -32,6 +36,7 @@
 #include "particles/Parcels.hpp"
 #include "dem/ContactLaw.hpp"
 #include "dem/DemParams.hpp"
+#include "dem/NeighbourList.hpp"
 
 namespace riser::core {
 class Node;
@@ -162,18 +167,23 @@ class DemStep {
   /// Restores what save() wrote into this freshly built step of the same case.
   void restore(hid_t group);
 
-  /// Key of the wall on `side` (0 left, 1 right, 2 bottom, 3 top) in Contact::b.
-  static constexpr std::uint64_t WALL_KEY = ~std::uint64_t{0} - 3;
+  /// True when every centre stays on the mid-plane (a slab of one layer, depth <= d).
+  bool planar() const { return m_planar; }
+  /// The neighbour list (diagnostics: builds, cells).
+  const NeighbourList& neighbours() const { return m_list; }
+
+  /// Key of the wall on `side` (0 left, 1 right, 2 bottom, 3 top, 4 front z = 0, 5 back
+  /// z = depth) in Contact::b.
+  static constexpr std::uint64_t WALL_KEY = ~std::uint64_t{0} - 5;
 
  private:
   void chooseTimeStep();
   void kick(double half_dt);
   void drift(double dt);
   void applySides();
-  void buildCells();
+  /// Cohesive / adhesive reach beyond touching (m_range_extra), then the list if stale.
+  void updateNeighbours();
   void computeForces(double dt, bool count);
-  /// The contacts of the particles in neighbour cell `c` (half stencil) into `out`.
-  void cellContacts(int cx, int cy, double dt, std::vector<Contact>& out) const;
   void pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vector<Contact>& out) const;
   void wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out) const;
   void wallContact(std::uint32_t i, int side, double overlap, const Eigen::Vector3d& n, double dt,
@@ -195,7 +205,6 @@ class DemStep {
                     const Eigen::Vector3d& g, double* xi, double dt, Eigen::Vector3d& f_on_a,
                     Eigen::Vector3d& f_tangential) const;
   const Contact* previous(std::uint64_t a, std::uint64_t b) const;
-  std::size_t cellOfPosition(double x, double y) const;
 
   /// The per-particle fields beside Parcels, by checkpoint name (Self: DemStep or const DemStep).
   template <class Self>
@@ -206,10 +215,9 @@ class DemStep {
   std::vector<double> m_ox, m_oy, m_oz, m_fx, m_fy, m_fz, m_tx, m_ty, m_tz, m_ext_x, m_ext_y;
   std::vector<Contact> m_contacts, m_next;
   std::vector<std::vector<Contact>> m_thread_contacts;  ///< per OpenMP thread, merged into m_next
-  // Cell list: particles of cell c are m_cell_items[m_cell_start[c] .. m_cell_start[c + 1]).
-  int m_ncx = 1, m_ncy = 1;
-  double m_cw = 1.0, m_ch = 1.0;
-  std::vector<std::uint32_t> m_cell_start, m_cell_items, m_cell_of, m_cursor;
+  NeighbourList m_list;
+  NeighbourBox m_box;   ///< the domain as the list sees it (z periodic only off the monolayer)
+  bool m_planar = true; ///< one layer: z stays on the mid-plane
   std::vector<std::uint8_t> m_remove;
   double m_range_extra = 0.0;  ///< cohesive reach beyond touching, m
   double m_dt = 0.0, m_dt_max = 0.0, m_t_contact = 0.0;

@@ -1,0 +1,72 @@
+#pragma once
+/// \file The DEM neighbour list: a Verlet list with a skin, built from a 3D cell list.
+///
+/// A pair (i, j) is listed when, at the build, its centres were closer than
+/// r_i + r_j + reach_extra + skin. While no particle has moved more than skin/2 since the
+/// build (minimum image in periodic directions), every pair that can interact (centre
+/// distance < r_i + r_j + reach_extra) is listed, because two displacements of at most skin/2
+/// close a gap of at most skin (Verlet 1967; Allen & Tildesley, Computer Simulation of
+/// Liquids, 2nd ed., section 5.3.2). The list is a superset of the interacting pairs: the
+/// contact loop still tests the distance, so the forces do not depend on when the list was
+/// built, and neither a restart nor the thread count changes a result.
+///
+/// The cells of the build are at least one list range wide (the 27-cell stencil, half of it
+/// visited: 13 neighbours and the own cell). A direction with one cell (the monolayer's z, a
+/// small periodic box) visits no neighbours in it; a periodic direction that would have two
+/// cells gets one (two would list a pair twice through both images).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace riser::dem {
+
+/// The box the list is built in.
+struct NeighbourBox {
+  double width = 1.0, height = 1.0, depth = 1.0;  ///< m
+  bool periodic_x = false, periodic_y = false, periodic_z = false;
+};
+
+/// One listed pair (storage indices at the build).
+struct NeighbourPair {
+  std::uint32_t i = 0, j = 0;
+};
+
+class NeighbourList {
+ public:
+  /// Positions and diameters are the particles' own arrays (SoA, storage order).
+  struct View {
+    std::span<const double> x, y, z, diameter;
+  };
+
+  /// Lists every pair closer than r_i + r_j + reach_extra + skin; cells at least
+  /// max(min_cell, largest pair range) wide. Throws std::invalid_argument if a periodic
+  /// direction is shorter than two list ranges (the minimum image would be ambiguous).
+  void build(const NeighbourBox& box, const View& p, double reach_extra, double skin, double min_cell);
+  /// True when the list must be rebuilt: never built, invalidated, or some particle has moved
+  /// more than (a hair under) skin/2 since the build.
+  bool stale(const NeighbourBox& box, const View& p) const;
+  /// Forget the list (particles added or removed: indices and the largest diameter change).
+  void invalidate() { m_valid = false; }
+  std::span<const NeighbourPair> pairs() const { return m_pairs; }
+  /// Builds since construction (a diagnostic for the benchmark).
+  std::uint64_t builds() const { return m_builds; }
+  /// Cells of the last build per direction.
+  int cells(int axis) const { return m_n[axis]; }
+
+ private:
+  void bin(const NeighbourBox& box, const View& p);
+  void cellPairs(int cx, int cy, int cz, const NeighbourBox& box, const View& p, double reach_extra);
+
+  std::vector<NeighbourPair> m_pairs;
+  std::vector<double> m_x0, m_y0, m_z0;  ///< positions at the build
+  // Particles of cell c are m_items[m_start[c] .. m_start[c + 1]); no allocation after growth.
+  std::vector<std::uint32_t> m_start, m_items, m_cell_of, m_cursor;
+  int m_n[3] = {1, 1, 1};
+  double m_cell[3] = {1.0, 1.0, 1.0};
+  double m_skin = 0.0;
+  bool m_valid = false;
+  std::uint64_t m_builds = 0;
+};
+
+}  // namespace riser::dem
