@@ -21,7 +21,7 @@ struct DemParams {
   double rayleigh_fraction = 0.2;  ///< rule rayleigh: dt = fraction * dt_R (seed 002 Eq. 20)
   double impact_speed = 1.0;       ///< speed used for speed-dependent t_c (Hertz), m/s
   double cell_size = 0.0;          ///< smallest neighbour cell, m; 0 = automatic (NeighbourList)
-  double skin = 0.1;               ///< Verlet skin of the neighbour list, in largest diameters
+  double skin = 0.3;               ///< Verlet skin of the neighbour list, in largest diameters
   /// Reads time_step (s), time_step_rule (contact | rayleigh), steps_per_contact,
   /// min_steps_per_contact, rayleigh_fraction, impact_speed (m/s), cell_size (m),
   /// neighbour_skin (fraction of the largest diameter).

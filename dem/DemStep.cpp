@@ -73,6 +73,10 @@ DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)) {
   m_planar = particles::oneLayer(m_setup.grid, m_setup.reference_diameter);
   const core::Grid& g = m_setup.grid;
   m_box = {g.width, g.height, g.depth, px, py, !m_planar && m_setup.sides.periodicZ()};
+  const core::Boundaries& b = m_setup.sides;
+  m_has_walls = b.left.kind == core::BoundaryKind::Wall || b.right.kind == core::BoundaryKind::Wall ||
+                b.bottom.kind == core::BoundaryKind::Wall || b.top.kind == core::BoundaryKind::Wall ||
+                (!m_planar && b.front_back.kind == core::BoundaryKind::Wall);
 }
 
 void DemStep::chooseTimeStep() {
@@ -144,9 +148,8 @@ void DemStep::step(double dt) {
   // Forces at t for the first half-kick (springs unchanged, nothing counted: the step
   // below counts this configuration).
   if (!m_forces_valid) computeForces(0.0, false);
-  kick(0.5 * dt);
-  drift(dt);
-  applySides();
+  kickDrift(0.5 * dt, dt);
+  removeLeaving();
   computeForces(dt, true);
   kick(0.5 * dt);
   m_time += dt;
@@ -179,33 +182,55 @@ void DemStep::kick(double half_dt) {
   }
 }
 
-void DemStep::drift(double dt) {
+void DemStep::kickDrift(double half_dt, double dt) {
+  // The first half-kick (as kick()), the drift and the periodic wrap in one pass over the
+  // particles (each particle's arithmetic in the same order as three separate passes, so
+  // the same bits, with a third of the memory traffic). Writes velocities, spins, positions.
+  auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
   auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
-  const auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
+  const auto d = m_parcels.diameter(), rho = m_parcels.density();
   const bool move_z = !m_planar;  // one layer: z stays on the mid-plane, w only spins and slides
+  const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY(), pz = m_box.periodic_z;
+  const double lx = m_box.width, ly = m_box.height, lz = m_box.depth;
+  // Into [0, L): only a particle outside is touched (x - L floor(x/L), as before the fusion).
+  auto wrap = [](double& q, double length) {
+    if (q < 0.0 || q >= length) q -= length * std::floor(q / length);
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
+    const double m = sphereMass(d[k], rho[k]);
+    const double inv_m = half_dt / m, inv_i = half_dt / (0.1 * m * d[k] * d[k]);
+    u[k] += (m_fx[k] + m_ext_x[k]) * inv_m;
+    v[k] += (m_fy[k] + m_ext_y[k]) * inv_m;
+    w[k] += m_fz[k] * inv_m;
+    m_ox[k] += m_tx[k] * inv_i;
+    m_oy[k] += m_ty[k] * inv_i;
+    m_oz[k] += m_tz[k] * inv_i;
     x[k] += u[k] * dt;
     y[k] += v[k] * dt;
     if (move_z) z[k] += w[k] * dt;
+    if (px) wrap(x[k], lx);
+    if (py) wrap(y[k], ly);
+    if (pz) wrap(z[k], lz);
   }
 }
 
-void DemStep::applySides() {
+void DemStep::removeLeaving() {
   const core::Grid& g = m_setup.grid;
   const core::Boundaries& s = m_setup.sides;
-  auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
+  auto open = [](const core::Boundary& b) {
+    return b.kind == core::BoundaryKind::Inlet || b.kind == core::BoundaryKind::Outlet;
+  };
+  // Walls are soft (contact law), periodic sides wrap (kickDrift); only open sides (inlet/
+  // outlet) let particles out.
+  const bool open_bottom = open(s.bottom), open_top = open(s.top);
+  if (!open_bottom && !open_top) return;
+  const auto y = m_parcels.y();
   m_remove.assign(m_parcels.size(), 0);
   bool any = false;
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
-    if (s.periodicX()) x[k] -= g.width * std::floor(x[k] / g.width);
-    if (s.periodicY()) y[k] -= g.height * std::floor(y[k] / g.height);
-    if (m_box.periodic_z) z[k] -= g.depth * std::floor(z[k] / g.depth);
-    // Walls are soft (contact law); only open sides (inlet/outlet) let particles out.
-    const bool out_bottom = y[k] < 0.0 && (s.bottom.kind == core::BoundaryKind::Inlet ||
-                                            s.bottom.kind == core::BoundaryKind::Outlet);
-    const bool out_top = y[k] >= g.height && (s.top.kind == core::BoundaryKind::Inlet ||
-                                               s.top.kind == core::BoundaryKind::Outlet);
+    const bool out_bottom = y[k] < 0.0 && open_bottom;
+    const bool out_top = y[k] >= g.height && open_top;
     if (out_bottom || out_top) {
       m_remove[k] = 1;
       any = true;
@@ -270,8 +295,10 @@ void DemStep::computeForces(double dt, bool count) {
     std::vector<Contact>& out = m_thread_contacts[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static) nowait
     for (std::size_t k = 0; k < n_pairs; ++k) pairContact(pairs[k].i, pairs[k].j, dt, out);
+    if (m_has_walls) {
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) wallContacts(static_cast<std::uint32_t>(i), dt, out);
+      for (std::size_t i = 0; i < n; ++i) wallContacts(static_cast<std::uint32_t>(i), dt, out);
+    }
   }
   m_next.clear();
   for (const auto& list : m_thread_contacts) m_next.insert(m_next.end(), list.begin(), list.end());
@@ -351,9 +378,9 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   const core::Grid& grid = m_setup.grid;
   double dx = m_parcels.x()[j] - m_parcels.x()[i], dy = m_parcels.y()[j] - m_parcels.y()[i];
   double dz = m_parcels.z()[j] - m_parcels.z()[i];  // 0 exactly in a monolayer
-  if (m_setup.sides.periodicX()) dx -= grid.width * std::round(dx / grid.width);
-  if (m_setup.sides.periodicY()) dy -= grid.height * std::round(dy / grid.height);
-  if (m_box.periodic_z) dz -= grid.depth * std::round(dz / grid.depth);
+  if (m_setup.sides.periodicX()) dx = minimumImage(dx, grid.width);
+  if (m_setup.sides.periodicY()) dy = minimumImage(dy, grid.height);
+  if (m_box.periodic_z) dz = minimumImage(dz, grid.depth);
   const double r_i = 0.5 * m_parcels.diameter()[i], r_j = 0.5 * m_parcels.diameter()[j];
   const double reach = r_i + r_j + m_range_extra;
   const double dist2 = dx * dx + dy * dy + dz * dz;

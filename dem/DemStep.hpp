@@ -179,8 +179,10 @@ class DemStep {
  private:
   void chooseTimeStep();
   void kick(double half_dt);
-  void drift(double dt);
-  void applySides();
+  /// First half-kick, drift and periodic wrap in one pass.
+  void kickDrift(double half_dt, double dt);
+  /// Removes the particles that left through an open (inlet/outlet) side.
+  void removeLeaving();
   /// Cohesive / adhesive reach beyond touching (m_range_extra), then the list if stale.
   void updateNeighbours();
   void computeForces(double dt, bool count);
@@ -218,6 +220,7 @@ class DemStep {
   NeighbourList m_list;
   NeighbourBox m_box;   ///< the domain as the list sees it (z periodic only off the monolayer)
   bool m_planar = true; ///< one layer: z stays on the mid-plane
+  bool m_has_walls = false;  ///< some side is a wall (else the wall pass is skipped)
   std::vector<std::uint8_t> m_remove;
   double m_range_extra = 0.0;  ///< cohesive reach beyond touching, m
   double m_dt = 0.0, m_dt_max = 0.0, m_t_contact = 0.0;

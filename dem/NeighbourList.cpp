@@ -16,9 +16,7 @@ int cellsAlong(double length, double edge, bool periodic) {
   return (periodic && n < 3) ? 1 : n;  // two periodic cells would see each pair twice
 }
 
-double minimumImage(double d, double length, bool periodic) {
-  return periodic ? d - length * std::round(d / length) : d;
-}
+double minimumImage(double d, double length, bool periodic) { return periodic ? dem::minimumImage(d, length) : d; }
 
 }  // namespace
 

@@ -21,6 +21,14 @@
 
 namespace riser::dem {
 
+/// d - L round(d/L) for |d| < 1.5 L without a libm call: the same value except where d/L
+/// rounds to a tie 0.5, i.e. at |d| = L/2, beyond every interaction range (L >= 2 ranges).
+inline double minimumImage(double d, double length) {
+  if (d > 0.5 * length) return d - length;
+  if (d < -0.5 * length) return d + length;
+  return d;
+}
+
 /// The box the list is built in.
 struct NeighbourBox {
   double width = 1.0, height = 1.0, depth = 1.0;  ///< m

@@ -1,0 +1,136 @@
+#pragma once
+// 3D DEM boxes (issue #19): a periodic cube and a slab with front/back walls. Centres move
+// in z, so the collisions are those of a 3D hard-sphere gas: with n the number per volume,
+// phi the volume fraction, Carnahan-Starling g0 = (1 - phi/2)/(1 - phi)^3 and theta the
+// variance of one velocity component, each particle collides
+//   nu = 4 d^2 n g0 sqrt(pi theta)          (Enskog; = 2 f_c of seed 000 Eq. 19)
+// times per second (cross-section pi d^2, mean relative speed 4 sqrt(theta/pi)). Frictionless
+// with restitution e: d theta/dt = -(1 - e^2) nu theta / 3 (each collision of the pair loses
+// m (1 - e^2) <g_n^2>/4 with <g_n^2> = 4 theta over colliding pairs, and a particle holds
+// 3 m theta / 2), so theta = theta0/(1 + t/tau)^2 with tau = 6/((1 - e^2) nu0), the tau0 of
+// dsmc/Verification.cpp's haff_3d, divided by the Sonine factor 1 + 3 a2/16 (d = 3).
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/Random.hpp"
+#include "core/RandomStreams.hpp"
+#include "dem_test_util.hpp"
+#include "dsmc/CollisionOperator.hpp"
+
+namespace riser::dem::test {
+
+constexpr double D3 = 1.0e-3, RHO3 = 2500.0, THETA3 = 1.0e-2;
+
+inline double sphereVolume3() { return core::PI * D3 * D3 * D3 / 6.0; }
+inline double numberDensity3(double phi) { return phi / sphereVolume3(); }
+/// Enskog collisions per particle per second (header comment).
+inline double enskogFrequency(double phi, double theta) {
+  return 4.0 * D3 * D3 * numberDensity3(phi) * dsmc::carnahanStarling(phi) * std::sqrt(core::PI * theta);
+}
+
+/// What a 3D box is made of.
+struct Box3d {
+  int n_side = 12;             ///< particles per lattice row: n_side^3 (cube) or n_side^2 x layers (slab)
+  double phi = 0.05;           ///< volume fraction (of the centres' accessible volume for a slab)
+  double e = 1.0;              ///< restitution, particles and walls
+  double contact_fraction = 0.01;  ///< t_c nu0
+  double steps = 30.0;         ///< steps per contact
+  double depth = 0.0;          ///< 0: a cube (periodic in z); > 0: a slab of this depth with z walls
+  int layers = 0;              ///< slab: lattice layers across the depth
+  double friction = 0.0;       ///< mu, particles and walls (0: smooth spheres, the kinetic theory above)
+  std::uint64_t seed = 1;
+};
+
+/// Frictionless linear contacts with t_c = contact_fraction / nu0 for pairs (walls: m* = m).
+inline std::unique_ptr<DemStep> emptyBox3d(const Box3d& b, double side, double depth, double t_c) {
+  const double m_eff = 0.5 * RHO3 * sphereVolume3();
+  LinearSpringDashpotParams p;
+  p.restitution = b.e;
+  p.wall_restitution = b.e;
+  p.friction = b.friction;
+  p.wall_friction = b.friction;
+  const double zeta = dampingRatio(b.e);
+  p.normal_stiffness = m_eff * core::PI * core::PI / (t_c * t_c) / (1.0 - zeta * zeta);  // t_c = pi/omega_d
+  DemStepSetup s;
+  s.grid = core::Grid::uniform(4, 4, side, side, depth);
+  s.sides = core::Boundaries::periodicBox();
+  if (b.depth > 0.0) s.sides.front_back.kind = core::BoundaryKind::Wall;
+  s.dem.steps_per_contact = b.steps;
+  s.contact = std::make_unique<LinearSpringDashpot>(p);
+  s.reference_diameter = D3;
+  s.reference_density = RHO3;
+  return std::make_unique<DemStep>(std::move(s));
+}
+
+/// Jittered simple-cubic lattice with Maxwellian (u, v, w) of zero mean, relaxed elastically
+/// for 5 collision times (the equilibrium pair structure), then handed to a box with
+/// restitution b.e (same positions and velocities).
+inline std::unique_ptr<DemStep> makeBox3d(const Box3d& b, double t_c = 0.0) {
+  const bool slab = b.depth > 0.0;
+  const int nz = slab ? b.layers : b.n_side;
+  const long n = static_cast<long>(b.n_side) * b.n_side * nz;
+  // Slab: the centres fill [r, depth - r], so phi refers to L^2 (depth - d).
+  const double side = slab ? std::sqrt(static_cast<double>(n) / (numberDensity3(b.phi) * (b.depth - D3)))
+                           : std::cbrt(static_cast<double>(n) / numberDensity3(b.phi));
+  const double depth = slab ? b.depth : side;
+  if (t_c <= 0.0) t_c = b.contact_fraction / enskogFrequency(b.phi, THETA3);
+  Box3d elastic = b;
+  elastic.e = 1.0;
+  auto warm = emptyBox3d(elastic, side, depth, t_c);
+  const double pitch = side / b.n_side;
+  const double z0 = slab ? 0.5 * D3 : 0.0, pitch_z = slab ? (depth - D3) / nz : pitch;
+  const double jitter = 0.45 * (std::min(pitch, pitch_z) - D3);
+  std::vector<double> vel(3 * n);
+  double mean[3] = {0.0, 0.0, 0.0};
+  for (long k = 0; k < n; ++k) {
+    core::RandomStream rng(b.seed, core::Stream::DemInitial, 0, static_cast<std::uint64_t>(k));
+    for (int a = 0; a < 3; ++a) mean[a] += (vel[3 * k + a] = std::sqrt(THETA3) * rng.normal()) / n;
+  }
+  for (long k = 0; k < n; ++k) {
+    core::RandomStream rng(b.seed, core::Stream::Verification, 0, static_cast<std::uint64_t>(k));
+    const long ix = k % b.n_side, iy = (k / b.n_side) % b.n_side, iz = k / (b.n_side * b.n_side);
+    const double x = (ix + 0.5) * pitch + jitter * (2.0 * rng.uniform() - 1.0);
+    const double y = (iy + 0.5) * pitch + jitter * (2.0 * rng.uniform() - 1.0);
+    const double z = z0 + (iz + 0.5) * pitch_z + jitter * (2.0 * rng.uniform() - 1.0);
+    warm->add({{.x = x, .y = y, .u = vel[3 * k] - mean[0], .v = vel[3 * k + 1] - mean[1],
+                .w = vel[3 * k + 2] - mean[2], .diameter = D3, .density = RHO3, .z = z}});
+  }
+  const double t_warm = 5.0 / enskogFrequency(b.phi, THETA3);
+  while (warm->time() < t_warm) warm->step(warm->timeStep());
+  if (b.e == 1.0) return warm;
+  auto dem = emptyBox3d(b, side, depth, t_c);
+  const particles::Parcels& p = warm->parcels();
+  for (std::size_t k = 0; k < p.size(); ++k)
+    dem->add({{.x = p.x()[k], .y = p.y()[k], .u = p.u()[k], .v = p.v()[k], .w = p.w()[k],
+               .diameter = D3, .density = RHO3, .z = p.z()[k]}});
+  return dem;
+}
+
+/// theta = <u^2 + v^2 + w^2>/3 (the mean velocity is zero: momentum is conserved).
+inline double temperature3d(const DemStep& dem) {
+  const auto u = dem.parcels().u(), v = dem.parcels().v(), w = dem.parcels().w();
+  double s = 0.0;
+  for (std::size_t k = 0; k < u.size(); ++k) s += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+  return s / (3.0 * static_cast<double>(u.size()));
+}
+
+/// Elastic cube: collisions per particle per second over `collision_times` mean free times,
+/// the counted collisions, and the Enskog value at the measured theta.
+struct Frequency3d {
+  double measured = 0.0, theory = 0.0, collisions = 0.0;
+};
+inline Frequency3d elasticFrequency3d(const Box3d& b, double collision_times) {
+  auto dem = makeBox3d(b);
+  const double theta = temperature3d(*dem);
+  const double nu = enskogFrequency(b.phi, theta);
+  const std::uint64_t c0 = dem->counters().total_collisions;
+  const double t0 = dem->time();
+  while (dem->time() - t0 < collision_times / nu) dem->step(dem->timeStep());
+  const double n = static_cast<double>(dem->parcels().size());
+  const double c = static_cast<double>(dem->counters().total_collisions - c0);
+  return {2.0 * c / (n * (dem->time() - t0)), nu, c};
+}
+
+}  // namespace riser::dem::test
