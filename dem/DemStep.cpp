@@ -127,6 +127,7 @@ std::size_t DemStep::add(const DemParticle& particle) {
   m_max_diameter = std::max(m_max_diameter, s.diameter);
   m_forces_valid = false;
   m_list.invalidate();  // new index, maybe a larger diameter
+  m_sparse = false;
   ++m_balance.initial;
   return k;
 }
@@ -162,33 +163,67 @@ void DemStep::advance(double dt_outer) {
   for (long k = 0; k < std::max(n, 1L); ++k) step(h);
 }
 
-void DemStep::kick(double half_dt) {
-  // Reads forces/torques and the external force, writes velocities and angular velocities;
-  // I = (2/5) m R^2. The external force is held constant over the step (both half-kicks use
-  // the value set before it), so its impulse is exactly F_ext dt: the drag the caller
-  // deposits in the gas is the drag the particles received.
-  auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
-  const auto d = m_parcels.diameter(), rho = m_parcels.density();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < m_parcels.size(); ++k) {
+/// Half-kick of particle k with force (fx, fy) + its external force and fz, and its torques:
+/// v += F dt/2m, omega += T dt/2I with I = (2/5) m R^2.
+struct Kick {
+  std::span<double> u, v, w, ox, oy, oz;
+  std::span<const double> d, rho, ext_x, ext_y, fx, fy, fz, tx, ty, tz;
+  double half_dt;
+  void full(std::size_t k) const {
     const double m = sphereMass(d[k], rho[k]);
     const double inv_m = half_dt / m, inv_i = half_dt / (0.1 * m * d[k] * d[k]);
-    u[k] += (m_fx[k] + m_ext_x[k]) * inv_m;
-    v[k] += (m_fy[k] + m_ext_y[k]) * inv_m;
-    w[k] += m_fz[k] * inv_m;
-    m_ox[k] += m_tx[k] * inv_i;
-    m_oy[k] += m_ty[k] * inv_i;
-    m_oz[k] += m_tz[k] * inv_i;
+    u[k] += (fx[k] + ext_x[k]) * inv_m;
+    v[k] += (fy[k] + ext_y[k]) * inv_m;
+    w[k] += fz[k] * inv_m;
+    ox[k] += tx[k] * inv_i;
+    oy[k] += ty[k] * inv_i;
+    oz[k] += tz[k] * inv_i;
   }
+  /// A particle without contact forces: its force is m g exactly (the value computeForces
+  /// writes), so this is full() with the zero terms left out (the same bits, but for the
+  /// sign of a zero), and reads neither the force nor the torque arrays.
+  void gravityOnly(std::size_t k, double gx, double gy) const {
+    const double m = sphereMass(d[k], rho[k]);
+    const double inv_m = half_dt / m;
+    u[k] += (m * gx + ext_x[k]) * inv_m;
+    v[k] += (m * gy + ext_y[k]) * inv_m;
+  }
+};
+
+Kick DemStep::kicker(double half_dt) {
+  return {m_parcels.u(), m_parcels.v(), m_parcels.w(), m_ox, m_oy, m_oz,
+          m_parcels.diameter(), m_parcels.density(), m_ext_x, m_ext_y, m_fx, m_fy, m_fz, m_tx, m_ty, m_tz, half_dt};
+}
+
+void DemStep::kick(double half_dt) {
+  // Reads forces/torques and the external force, writes velocities and angular velocities.
+  // The external force is held constant over the step (both half-kicks use the value set
+  // before it), so its impulse is exactly F_ext dt: the drag the caller deposits in the gas
+  // is the drag the particles received. Sparse (m_sparse): only the particles in m_touched
+  // carry contact forces; the others feel m g + F_ext.
+  const Kick kicks = kicker(half_dt);
+  const double gx = m_setup.gravity.x(), gy = m_setup.gravity.y();
+  const std::size_t n = m_parcels.size();
+  if (!m_sparse) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) kicks.full(k);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k)
+    if (!m_loaded[k]) kicks.gravityOnly(k, gx, gy);
+  for (std::uint32_t k : m_touched) kicks.full(k);
 }
 
 void DemStep::kickDrift(double half_dt, double dt) {
   // The first half-kick (as kick()), the drift and the periodic wrap in one pass over the
-  // particles (each particle's arithmetic in the same order as three separate passes, so
-  // the same bits, with a third of the memory traffic). Writes velocities, spins, positions.
+  // particles (each particle's arithmetic in the same order as separate passes, so the same
+  // bits, with less memory traffic); also the largest speed, for the neighbour list's
+  // displacement bound. Writes velocities, spins, positions.
+  const Kick kicks = kicker(half_dt);
+  const double gx = m_setup.gravity.x(), gy = m_setup.gravity.y();
   auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
   auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
-  const auto d = m_parcels.diameter(), rho = m_parcels.density();
   const bool move_z = !m_planar;  // one layer: z stays on the mid-plane, w only spins and slides
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY(), pz = m_box.periodic_z;
   const double lx = m_box.width, ly = m_box.height, lz = m_box.depth;
@@ -196,23 +231,26 @@ void DemStep::kickDrift(double half_dt, double dt) {
   auto wrap = [](double& q, double length) {
     if (q < 0.0 || q >= length) q -= length * std::floor(q / length);
   };
-#pragma omp parallel for schedule(static)
+  if (m_sparse)
+    for (std::uint32_t k : m_touched) kicks.full(k);  // before their drift below
+  const bool sparse = m_sparse;
+  double v2_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2_max)
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
-    const double m = sphereMass(d[k], rho[k]);
-    const double inv_m = half_dt / m, inv_i = half_dt / (0.1 * m * d[k] * d[k]);
-    u[k] += (m_fx[k] + m_ext_x[k]) * inv_m;
-    v[k] += (m_fy[k] + m_ext_y[k]) * inv_m;
-    w[k] += m_fz[k] * inv_m;
-    m_ox[k] += m_tx[k] * inv_i;
-    m_oy[k] += m_ty[k] * inv_i;
-    m_oz[k] += m_tz[k] * inv_i;
+    if (!sparse) {
+      kicks.full(k);
+    } else if (!m_loaded[k]) {
+      kicks.gravityOnly(k, gx, gy);
+    }
     x[k] += u[k] * dt;
     y[k] += v[k] * dt;
     if (move_z) z[k] += w[k] * dt;
+    v2_max = std::max(v2_max, u[k] * u[k] + v[k] * v[k] + (move_z ? w[k] * w[k] : 0.0));
     if (px) wrap(x[k], lx);
     if (py) wrap(y[k], ly);
     if (pz) wrap(z[k], lz);
   }
+  m_moved += std::sqrt(v2_max) * dt;  // no particle moved further since the list was built
 }
 
 void DemStep::removeLeaving() {
@@ -241,8 +279,32 @@ void DemStep::removeLeaving() {
   }
   if (!any) return;
   m_list.invalidate();  // indices shift
+  m_sparse = false;
   m_parcels.removeFlagged(
       m_remove, {&m_ox, &m_oy, &m_oz, &m_fx, &m_fy, &m_fz, &m_tx, &m_ty, &m_tz, &m_ext_x, &m_ext_y});
+}
+
+void DemStep::resetForces() {
+  // Forces back to m g and torques to 0: of every particle after an add, removal or restore
+  // (!m_sparse), else only of those that carried contact forces (m_touched): at low solids
+  // fraction a few per cent, which is what makes the kicks sparse.
+  const auto d = m_parcels.diameter(), rho = m_parcels.density();
+  auto reset = [&](std::size_t k) {
+    const double m = sphereMass(d[k], rho[k]);
+    m_fx[k] = m * m_setup.gravity.x();
+    m_fy[k] = m * m_setup.gravity.y();
+    m_fz[k] = m_tx[k] = m_ty[k] = m_tz[k] = 0.0;
+    m_loaded[k] = 0;
+  };
+  const std::size_t n = m_parcels.size();
+  if (m_sparse) {
+    for (std::uint32_t k : m_touched) reset(k);
+  } else {
+    m_loaded.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) reset(k);
+  }
+  m_touched.clear();
 }
 
 void DemStep::updateNeighbours() {
@@ -256,9 +318,11 @@ void DemStep::updateNeighbours() {
     const PairProperties big = particlePair(m, m, 0.5 * m_max_diameter, 0.5 * m_max_diameter);
     m_range_extra = std::max(m_range_extra, -m_setup.contact->breakOverlap(big));
   }
-  const NeighbourList::View view{m_parcels.x(), m_parcels.y(), m_parcels.z(), m_parcels.diameter()};
-  if (m_list.stale(m_box, view))
+  if (m_list.needsBuild(m_moved)) {
+    const NeighbourList::View view{m_parcels.x(), m_parcels.y(), m_parcels.z(), m_parcels.diameter()};
     m_list.build(m_box, view, m_range_extra, m_setup.dem.skin * m_max_diameter, m_setup.dem.cell_size);
+    m_moved = 0.0;
+  }
 }
 
 const Contact* DemStep::previous(std::uint64_t a, std::uint64_t b) const {
@@ -273,14 +337,7 @@ void DemStep::computeForces(double dt, bool count) {
   // Writes m_fx.. m_tz (gravity + contacts + cohesion) and m_next -> m_contacts; counts
   // contacts and particle-steps when `count`.
   const std::size_t n = m_parcels.size();
-  const auto d = m_parcels.diameter(), rho = m_parcels.density();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    const double m = sphereMass(d[k], rho[k]);
-    m_fx[k] = m * m_setup.gravity.x();
-    m_fy[k] = m * m_setup.gravity.y();
-    m_fz[k] = m_tx[k] = m_ty[k] = m_tz[k] = 0.0;
-  }
+  resetForces();
   updateNeighbours();
   const core::Grid& g = m_setup.grid;
   for (std::size_t k = 0; k < n && count; ++k)
@@ -306,15 +363,22 @@ void DemStep::computeForces(double dt, bool count) {
   applyContacts(count);
   m_contacts.swap(m_next);
   m_forces_valid = true;
+  m_sparse = true;  // m_touched lists every particle with contact forces
 }
 
 void DemStep::applyContacts(bool count) {
   // Serial over the sorted contacts: each particle's sum runs in (id_lo, id_hi) order.
   const core::Grid& grid = m_setup.grid;
   const auto d = m_parcels.diameter();
+  auto load = [this](std::uint32_t k) {
+    if (m_loaded[k]) return;
+    m_loaded[k] = 1;
+    m_touched.push_back(k);
+  };
   for (const Contact& c : m_next) {
     const std::uint32_t i = c.i;
     const double r_i = 0.5 * d[i];
+    load(i);
     m_fx[i] += c.force[0], m_fy[i] += c.force[1], m_fz[i] += c.force[2];
     m_tx[i] += r_i * c.torque[0], m_ty[i] += r_i * c.torque[1], m_tz[i] += r_i * c.torque[2];
     if (c.b >= WALL_KEY) {
@@ -323,6 +387,7 @@ void DemStep::applyContacts(bool count) {
     }
     const std::uint32_t j = c.j;
     const double r_j = 0.5 * d[j];
+    load(j);
     m_fx[j] -= c.force[0], m_fy[j] -= c.force[1], m_fz[j] -= c.force[2];
     m_tx[j] += r_j * c.torque[0], m_ty[j] += r_j * c.torque[1], m_tz[j] += r_j * c.torque[2];
     if (!count || !c.touching) continue;
@@ -592,6 +657,7 @@ void DemStep::restore(hid_t group) {
   namespace h5 = core::h5;
   m_parcels.restore(h5::openGroup(group, "parcels").id(), 0.5 * m_setup.grid.depth);
   m_list.invalidate();  // rebuilt at the next step; it changes no result (NeighbourList.hpp)
+  m_sparse = false;     // the restored forces are dense
   const h5::Handle side = h5::openGroup(group, "particle_state");
   for (const auto& [name, field] : sideFields(*this)) *field = h5::readArray(side.id(), name).data;
   m_max_diameter = 0.0;

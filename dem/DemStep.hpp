@@ -44,6 +44,8 @@ class Node;
 
 namespace riser::dem {
 
+struct Kick;
+
 /// What a DemStep is built from (named, so tests build one without YAML).
 struct DemStepSetup {
   core::Grid grid;               ///< domain and the cells the counters are binned on
@@ -178,7 +180,10 @@ class DemStep {
 
  private:
   void chooseTimeStep();
+  Kick kicker(double half_dt);
   void kick(double half_dt);
+  /// Forces to m g, torques to 0 (all particles, or only those that had contacts).
+  void resetForces();
   /// First half-kick, drift and periodic wrap in one pass.
   void kickDrift(double half_dt, double dt);
   /// Removes the particles that left through an open (inlet/outlet) side.
@@ -221,6 +226,12 @@ class DemStep {
   NeighbourBox m_box;   ///< the domain as the list sees it (z periodic only off the monolayer)
   bool m_planar = true; ///< one layer: z stays on the mid-plane
   bool m_has_walls = false;  ///< some side is a wall (else the wall pass is skipped)
+  double m_moved = 0.0;      ///< bound on every particle's displacement since the list build, m
+  // Sparse forces: m_touched lists the particles with contact forces or torques (m_loaded[k]
+  // = 1); every other particle's force is exactly m g and its torque 0. Valid when m_sparse.
+  std::vector<std::uint32_t> m_touched;
+  std::vector<std::uint8_t> m_loaded;
+  bool m_sparse = false;
   std::vector<std::uint8_t> m_remove;
   double m_range_extra = 0.0;  ///< cohesive reach beyond touching, m
   double m_dt = 0.0, m_dt_max = 0.0, m_t_contact = 0.0;

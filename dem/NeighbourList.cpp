@@ -47,9 +47,6 @@ void NeighbourList::build(const NeighbourBox& box, const View& p, double reach_e
   for (int cz = 0; cz < m_n[2]; ++cz)
     for (int cy = 0; cy < m_n[1]; ++cy)
       for (int cx = 0; cx < m_n[0]; ++cx) cellPairs(cx, cy, cz, box, p, reach_extra);
-  m_x0.assign(p.x.begin(), p.x.end());
-  m_y0.assign(p.y.begin(), p.y.end());
-  m_z0.assign(p.z.begin(), p.z.end());
   m_valid = true;
   ++m_builds;
 }
@@ -106,22 +103,6 @@ void NeighbourList::cellPairs(int cx, int cy, int cz, const NeighbourBox& box, c
         for (std::uint32_t a = m_start[c]; a < m_start[c + 1]; ++a)
           for (std::uint32_t b = m_start[cn]; b < m_start[cn + 1]; ++b) consider(m_items[a], m_items[b]);
       }
-}
-
-bool NeighbourList::stale(const NeighbourBox& box, const View& p) const {
-  if (!m_valid || m_x0.size() != p.x.size()) return true;
-  // A hair under skin/2, so that round-off in the distances cannot lose a pair.
-  const double limit = 0.499 * m_skin, limit2 = limit * limit;
-  bool moved = false;
-  // Reads positions and the build's positions; a reduction, so thread count cannot matter.
-#pragma omp parallel for schedule(static) reduction(|| : moved)
-  for (std::size_t k = 0; k < p.x.size(); ++k) {
-    const double dx = minimumImage(p.x[k] - m_x0[k], box.width, box.periodic_x);
-    const double dy = minimumImage(p.y[k] - m_y0[k], box.height, box.periodic_y);
-    const double dz = minimumImage(p.z[k] - m_z0[k], box.depth, box.periodic_z);
-    moved = moved || dx * dx + dy * dy + dz * dz > limit2;
-  }
-  return moved;
 }
 
 }  // namespace riser::dem

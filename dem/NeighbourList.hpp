@@ -3,7 +3,7 @@
 ///
 /// A pair (i, j) is listed when, at the build, its centres were closer than
 /// r_i + r_j + reach_extra + skin. While no particle has moved more than skin/2 since the
-/// build (minimum image in periodic directions), every pair that can interact (centre
+/// build, every pair that can interact (centre
 /// distance < r_i + r_j + reach_extra) is listed, because two displacements of at most skin/2
 /// close a gap of at most skin (Verlet 1967; Allen & Tildesley, Computer Simulation of
 /// Liquids, 2nd ed., section 5.3.2). The list is a superset of the interacting pairs: the
@@ -51,9 +51,10 @@ class NeighbourList {
   /// max(min_cell, largest pair range) wide. Throws std::invalid_argument if a periodic
   /// direction is shorter than two list ranges (the minimum image would be ambiguous).
   void build(const NeighbourBox& box, const View& p, double reach_extra, double skin, double min_cell);
-  /// True when the list must be rebuilt: never built, invalidated, or some particle has moved
-  /// more than (a hair under) skin/2 since the build.
-  bool stale(const NeighbourBox& box, const View& p) const;
+  /// True when the list must be rebuilt: never built, invalidated, or `moved` (the caller's
+  /// bound on every particle's displacement since the build, e.g. the sum over steps of the
+  /// largest speed times dt) has reached (a hair under) skin/2.
+  bool needsBuild(double moved) const { return !m_valid || moved >= 0.499 * m_skin; }
   /// Forget the list (particles added or removed: indices and the largest diameter change).
   void invalidate() { m_valid = false; }
   std::span<const NeighbourPair> pairs() const { return m_pairs; }
@@ -67,7 +68,6 @@ class NeighbourList {
   void cellPairs(int cx, int cy, int cz, const NeighbourBox& box, const View& p, double reach_extra);
 
   std::vector<NeighbourPair> m_pairs;
-  std::vector<double> m_x0, m_y0, m_z0;  ///< positions at the build
   // Particles of cell c are m_items[m_start[c] .. m_start[c + 1]); no allocation after growth.
   std::vector<std::uint32_t> m_start, m_items, m_cell_of, m_cursor;
   int m_n[3] = {1, 1, 1};
