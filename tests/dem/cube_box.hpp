@@ -10,6 +10,7 @@
 // 3 m theta / 2), so theta = theta0/(1 + t/tau)^2 with tau = 6/((1 - e^2) nu0), the tau0 of
 // dsmc/Verification.cpp's haff_3d, divided by the Sonine factor 1 + 3 a2/16 (d = 3).
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -108,12 +109,49 @@ inline std::unique_ptr<DemStep> makeBox3d(const Box3d& b, double t_c = 0.0) {
   return dem;
 }
 
+/// Restitution the integrator gives the linear contact of box b (head-on pair, the box's
+/// t_c and step): velocity Verlet errs by O(zeta omega dt) in e (docs/dem.md), which Haff's
+/// 1 - e^2 magnifies by 2 e^2/(1 - e^2) (8.5 at e = 0.9).
+inline double integratedRestitution(const Box3d& b) {
+  const double t_c = b.contact_fraction / enskogFrequency(b.phi, THETA3);
+  auto pair = emptyBox3d(b, 20.0 * D3, 20.0 * D3, t_c);
+  const double g = 0.1;  // m/s; the linear law's e does not depend on it
+  pair->add({{.x = 9.0 * D3, .y = 10.0 * D3, .u = 0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+  pair->add({{.x = 10.5 * D3, .y = 10.0 * D3, .u = -0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+  const double t_end = 1.0 * D3 / g + 3.0 * t_c;  // meet after 0.5 d / g, part after t_c
+  while (pair->time() < t_end) pair->step(pair->timeStep());
+  return (pair->parcels().u()[1] - pair->parcels().u()[0]) / g;
+}
+
 /// theta = <u^2 + v^2 + w^2>/3 (the mean velocity is zero: momentum is conserved).
 inline double temperature3d(const DemStep& dem) {
   const auto u = dem.parcels().u(), v = dem.parcels().v(), w = dem.parcels().w();
   double s = 0.0;
   for (std::size_t k = 0; k < u.size(); ++k) s += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
   return s / (3.0 * static_cast<double>(u.size()));
+}
+
+/// The thermal temperature of a cube: velocities relative to the mean of their cell of a
+/// c x c x c partition, pooled unbiased, sum_b sum_k |v_k - <v>_b|^2 / (3 sum_b (n_b - 1)) (as
+/// dsmc::PeriodicBox::collisionCellTemperature). A cooling gas in a box larger than the
+/// shear-instability length grows vortices (Goldhirsch & Zanetti 1993), whose kinetic energy
+/// is flow, not temperature, and is not dissipated by collisions.
+inline double localTemperature3d(const DemStep& dem, double side, int c) {
+  const particles::Parcels& p = dem.parcels();
+  std::vector<double> n(c * c * c, 0.0), su(n), sv(n), sw(n), s2(n);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    auto cell = [&](double q) { return std::clamp(static_cast<int>(q / side * c), 0, c - 1); };
+    const int b = cell(p.x()[k]) + c * (cell(p.y()[k]) + c * cell(p.z()[k]));
+    n[b] += 1.0, su[b] += p.u()[k], sv[b] += p.v()[k], sw[b] += p.w()[k];
+    s2[b] += p.u()[k] * p.u()[k] + p.v()[k] * p.v()[k] + p.w()[k] * p.w()[k];
+  }
+  double num = 0.0, dof = 0.0;
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    if (n[b] < 2.0) continue;
+    num += s2[b] - (su[b] * su[b] + sv[b] * sv[b] + sw[b] * sw[b]) / n[b];
+    dof += 3.0 * (n[b] - 1.0);
+  }
+  return num / dof;
 }
 
 /// Elastic cube: collisions per particle per second over `collision_times` mean free times,

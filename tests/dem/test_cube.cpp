@@ -161,3 +161,17 @@ TEST(DemSlab, RestartIsBitIdentical) {
 
 }  // namespace
 }  // namespace riser::dem::test
+
+namespace riser::dem::test {
+namespace {
+// The head-on restitution the 3D Haff test feeds its theory: within the velocity-Verlet
+// bound 2 zeta omega dt (docs/dem.md; omega dt = pi/30 at 30 steps per contact) of the input.
+TEST(DemCube, IntegratedRestitutionIsTheInputWithinTheStepError) {
+  for (double e : {0.9, 0.7}) {
+    const double e_int = integratedRestitution({.e = e});
+    RecordProperty("e_" + std::to_string(e), std::to_string(e_int));
+    EXPECT_NEAR(e_int, e, 2.0 * dampingRatio(e) * core::PI / 30.0) << "e = " << e;
+  }
+}
+}  // namespace
+}  // namespace riser::dem::test

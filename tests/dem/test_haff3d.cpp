@@ -17,15 +17,20 @@ namespace {
 constexpr int SAMPLES = 20;
 
 /// theta(t_k)/theta0 at t_k = 10 tau0 k/SAMPLES for one replica, and its tau0.
-std::vector<double> cooling(double e, std::uint64_t seed, double& tau0) {
+/// tau0 from the restitution `e_theory`.
+std::vector<double> cooling(double e, double e_theory, std::uint64_t seed, double& tau0) {
   auto dem = makeBox3d({.n_side = 12, .phi = 0.05, .e = e, .seed = seed});
-  const double theta0 = temperature3d(*dem);
-  tau0 = 6.0 / ((1.0 - e * e) * enskogFrequency(0.05, theta0));
+  const double side = std::cbrt(static_cast<double>(dem->parcels().size()) / numberDensity3(0.05));
+  // Thermal temperature in 4^3 cells of 27 particles (~3 mean free paths): the vortices of
+  // the shear instability (box 12.5 mean free paths) are flow, not temperature.
+  auto theta = [&] { return localTemperature3d(*dem, side, 4); };
+  const double theta0 = theta();
+  tau0 = 6.0 / ((1.0 - e_theory * e_theory) * enskogFrequency(0.05, theta0));
   const double t0 = dem->time();
   std::vector<double> ratio;
   for (int k = 1; k <= SAMPLES; ++k) {
     while (dem->time() - t0 < 10.0 * tau0 * k / SAMPLES) dem->step(dem->timeStep());
-    ratio.push_back(temperature3d(*dem) / theta0);
+    ratio.push_back(theta() / theta0);
   }
   return ratio;
 }
@@ -35,14 +40,19 @@ std::vector<double> cooling(double e, std::uint64_t seed, double& tau0) {
 // order (1 - e^2) sqrt(C_p/(4.5 N)) with C_p the collisions per particle (76 at e = 0.9, 28
 // at 0.7), at most 1.9% and 2.9%, less in fact because a hotter gas cools faster (Haff's law
 // forgets theta0 as t grows); the mean of two: <= 1.4% and 2.1%. The soft contact shifts the
-// rate by O(t_c nu) <= 1%. Tolerance 3% on the worst time, the and dsmc's.
+// rate by O(t_c nu) <= 1%. Tolerance 3% on the worst time, the and dsmc's. The
+// theory takes the restitution the integrator gives a pair at 30 steps per contact
+// (integratedRestitution: 0.89967 at e = 0.9, +0.3% in 1 - e^2; 0.69579 at 0.7, +1.2%).
+// With the global theta <|v|^2>/3 instead of the local one, e = 0.9 measured a worst 3.2%.
 void expectHaff(double e) {
-  const double a2 = dsmc::sonineA2(e, 3);
+  const double e_int = integratedRestitution({.e = e});
+  ::testing::Test::RecordProperty("integrated_restitution", std::to_string(e_int));
+  const double a2 = dsmc::sonineA2(e_int, 3);
   double worst = 0.0;
   double tau0 = 0.0;
   std::vector<double> mean(SAMPLES, 0.0);
   for (std::uint64_t seed : {31u, 32u}) {
-    const std::vector<double> r = cooling(e, seed, tau0);
+    const std::vector<double> r = cooling(e, e_int, seed, tau0);
     for (int k = 0; k < SAMPLES; ++k) mean[k] += 0.5 * r[k];
   }
   for (int k = 0; k < SAMPLES; ++k) {
