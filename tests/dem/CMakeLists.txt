@@ -18,7 +18,7 @@ set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TI
 # 3D Haff (issue #19): two replicas of 1728 spheres to 10 tau0 at e = 0.9 and 0.7.
 add_executable(dem_haff3d_tests test_haff3d.cpp)
 target_link_libraries(dem_haff3d_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
-foreach(name CubeE09 CubeE07)
+foreach(name CubeE09 CubeE07 CubeE07StifferContacts)
   add_test(NAME Haff3dLong.${name} COMMAND dem_haff3d_tests --gtest_filter=Haff3dLong.${name})
   set_tests_properties(Haff3dLong.${name} PROPERTIES LABELS "dem;long" TIMEOUT 1800 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()

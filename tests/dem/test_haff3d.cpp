@@ -18,8 +18,8 @@ constexpr int SAMPLES = 20;
 
 /// theta(t_k)/theta0 at t_k = 10 tau0 k/SAMPLES for one replica, and its tau0.
 /// tau0 from the restitution `e_theory`.
-std::vector<double> cooling(double e, double e_theory, std::uint64_t seed, double& tau0) {
-  auto dem = makeBox3d({.n_side = 12, .phi = 0.05, .e = e, .seed = seed});
+std::vector<double> cooling(double e, double e_theory, double contact_fraction, std::uint64_t seed, double& tau0) {
+  auto dem = makeBox3d({.n_side = 12, .phi = 0.05, .e = e, .contact_fraction = contact_fraction, .seed = seed});
   const double side = std::cbrt(static_cast<double>(dem->parcels().size()) / numberDensity3(0.05));
   // Thermal temperature in 4^3 cells of 27 particles (~3 mean free paths): the vortices of
   // the shear instability (box 12.5 mean free paths) are flow, not temperature.
@@ -44,15 +44,15 @@ std::vector<double> cooling(double e, double e_theory, std::uint64_t seed, doubl
 // theory takes the restitution the integrator gives a pair at 30 steps per contact
 // (integratedRestitution: 0.89967 at e = 0.9, +0.3% in 1 - e^2; 0.69579 at 0.7, +1.2%).
 // With the global theta <|v|^2>/3 instead of the local one, e = 0.9 measured a worst 3.2%.
-void expectHaff(double e) {
-  const double e_int = integratedRestitution({.e = e});
+void expectHaff(double e, double contact_fraction = 0.01) {
+  const double e_int = integratedRestitution({.e = e, .contact_fraction = contact_fraction});
   ::testing::Test::RecordProperty("integrated_restitution", std::to_string(e_int));
   const double a2 = dsmc::sonineA2(e_int, 3);
   double worst = 0.0;
   double tau0 = 0.0;
   std::vector<double> mean(SAMPLES, 0.0);
   for (std::uint64_t seed : {31u, 32u}) {
-    const std::vector<double> r = cooling(e, e_int, seed, tau0);
+    const std::vector<double> r = cooling(e, e_int, contact_fraction, seed, tau0);
     for (int k = 0; k < SAMPLES; ++k) mean[k] += 0.5 * r[k];
   }
   for (int k = 0; k < SAMPLES; ++k) {
@@ -69,6 +69,9 @@ void expectHaff(double e) {
 
 TEST(Haff3dLong, CubeE09) { expectHaff(0.9); }
 TEST(Haff3dLong, CubeE07) { expectHaff(0.7); }
+// The same with contacts three times shorter (t_c = t_free/333): a bias that comes from the
+// contact duration shrinks with it.
+TEST(Haff3dLong, CubeE07StifferContacts) { expectHaff(0.7, 0.003); }
 
 }  // namespace
 }  // namespace riser::dem::test
