@@ -13,6 +13,8 @@ add_library(riser_dsmc
   DsmcStep.cpp
   DsmcPhase.cpp
   PeriodicBox.cpp
+  ShearTheory.cpp
+  ShearMeasurement.cpp
   Verification.cpp
 )
 target_include_directories(riser_dsmc PUBLIC ${PROJECT_SOURCE_DIR})

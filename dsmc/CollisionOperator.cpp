@@ -61,6 +61,7 @@ SubcellCollider::SubcellCollider(particles::Parcels& parcels, std::size_t begin,
     : m_u(parcels.u().data() + begin),
       m_v(parcels.v().data() + begin),
       m_w(parcels.w().data() + begin),
+      m_y(parcels.y().data() + begin),
       m_d(parcels.diameter().data() + begin),
       m_rho(parcels.density().data() + begin),
       m_weight(parcels.weight().data() + begin),
@@ -235,6 +236,9 @@ void SubcellCollider::collide(std::size_t a, std::size_t b) {
     pair.contact_reduced_mass = m_a * m_b / (m_a + m_b);  // for rules with a mass-dependent v_cr
   }
   const auto outcome = m_rule.collide(pair);
+  // Collisional transfer of x-momentum across y: the impulse on a (W replicas) carried over
+  // the pair's separation y_a - y_b, the virial of P_xy (docs/dsmc.md, Eq. S7).
+  if (m_collect_virial) m_virial_xy += m_weight[a] * pair.m_i * (pair.v_i.x() - va.x()) * (m_y[a] - m_y[b]);
   setVelocity(a, va, pair.v_i);
   setVelocity(b, vb, pair.v_j);
   ++m_collisions;
@@ -250,6 +254,11 @@ CollisionOperator::CollisionOperator(const core::Grid& grid, const CollisionPara
                                      const agglomeration::CollisionRule& rule)
     : m_grid(&grid), m_params(params), m_scheme(std::move(scheme)), m_rule(rule) {
   m_counters.resize(grid.cells());
+}
+
+void CollisionOperator::collectShearVirial(bool on) {
+  m_collect_virial = on;
+  m_cell_virial.assign(on ? m_grid->cells() : 0, 0.0);
 }
 
 void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uint64_t seed,
@@ -289,6 +298,7 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
     for (std::size_t c = first; c < last; ++c) {
       const std::size_t begin = parcels.cellStart(c), count = parcels.cellCount(c);
       m_counters.parcel_steps[c] += count;
+      if (m_collect_virial) m_cell_virial[c] = 0.0;
       if (count < 2) continue;
       double g0 = 1.0;
       if (m_params.enskog) {
@@ -298,19 +308,23 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
         g0 = carnahanStarling(std::min(solids / v_cell, 0.6));
       }
       std::uint64_t cell_collisions = 0, cell_sticking = 0;
+      double cell_virial = 0.0;
       for (std::size_t s = 0; s < n_sub; ++s) {
         const std::size_t bin = c * n_sub + s;
         const std::size_t b0 = parcels.binStart(bin), n = parcels.binStart(bin + 1) - b0;
         if (n < 2) continue;
         SubcellCollider sub(parcels, b0, n, g0 * dt / v_sub, m_rule, seed, step, bin,
                             m_log_events ? &m_events[c] : nullptr, bounds, bodies);
+        sub.m_collect_virial = m_collect_virial;
         m_scheme->collideSubcell(sub);
+        cell_virial += sub.m_virial_xy;
         cell_collisions += sub.m_collisions;
         cell_sticking += sub.m_sticking;
         max_load = std::max(max_load, sub.m_max_load);
         over_bound += sub.m_over_bound;
         missed_events += sub.m_missed_events;
       }
+      if (m_collect_virial) m_cell_virial[c] = cell_virial;
       // Written only when there is something to add: with threads, a cache line of counters
       // written by one core and then another costs a transfer each time.
       if (cell_collisions > 0) {
@@ -323,6 +337,8 @@ void CollisionOperator::collide(particles::Parcels& parcels, double dt, std::uin
   }
   m_counters.total_collisions += step_collisions;
   m_counters.total_sticking += step_sticking;
+  // Summed in cell order after the parallel loop: the same total for any thread count.
+  for (const double c : m_cell_virial) m_virial_xy += c;
   m_bound_excess.candidates += over_bound;
   m_bound_excess.missed_events += missed_events;
   warnIfOverloaded(max_load, step);

@@ -104,6 +104,12 @@ class CollisionOperator {
   /// The events of the last collide(), per gas cell, each cell's in the order they happened.
   const std::vector<std::vector<CollisionEvent>>& events() const { return m_events; }
   const CollisionParams& params() const { return m_params; }
+  /// Collects the collisional transfer of x-momentum across y (the sheared box): every event
+  /// adds W dp_x,a (y_a - y_b), dp_a the impulse on a, summed per cell and then in cell order.
+  void collectShearVirial(bool on);
+  /// That sum since collectShearVirial(true), kg m^2/s; over V and the time it is P_xy's
+  /// collisional part (docs/dsmc.md, Eq. S7).
+  double shearVirial() const { return m_virial_xy; }
   /// SubcellCollider::speedBound() of a step: 4 max_k |v_k| (1 + 1e-9), one pass over the
   /// velocities, >= 2 max_k |v_k - m| for the mean m of any subset of the parcels.
   static double speedBound(const particles::Parcels& parcels);
@@ -122,6 +128,9 @@ class CollisionOperator {
   std::vector<std::vector<CollisionEvent>> m_events;
   std::uint64_t m_warned_steps = 0;
   BoundExcess m_bound_excess;
+  bool m_collect_virial = false;
+  std::vector<double> m_cell_virial;  ///< the last step's sum per cell (collectShearVirial)
+  double m_virial_xy = 0.0;
 };
 
 }  // namespace riser::dsmc

@@ -105,6 +105,7 @@ class SubcellCollider {
   double* m_u;
   double* m_v;
   double* m_w;
+  const double* m_y;  ///< positions across the shear, for the collisional stress
   const double* m_d;
   const double* m_rho;
   const double* m_weight;
@@ -122,6 +123,8 @@ class SubcellCollider {
   core::RandomStream m_pairs, m_acceptance, m_geometry;
   std::uint64_t m_collisions = 0, m_sticking = 0, m_over_bound = 0;
   double m_max_load = 0.0, m_missed_events = 0.0;
+  bool m_collect_virial = false;  ///< CollisionOperator::collectShearVirial
+  double m_virial_xy = 0.0;       ///< sum of W dp_x (y_a - y_b) over this sub-cell's events, kg m^2/s
 };
 
 /// What the load a scheme reports through noteLoad() measures; it picks the time-step warning

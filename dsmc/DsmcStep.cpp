@@ -51,6 +51,11 @@ DsmcStep::DsmcStep(DsmcStepSetup setup)
     m_cohesive = std::make_unique<CohesiveForce>(*m_setup.cohesion);
   }
   m_exchange.resize(m_setup.grid.cells());
+  if (m_setup.shear_rate != 0.0) {
+    if (!m_setup.sides.periodicX() || !m_setup.sides.periodicY())
+      throw std::invalid_argument("DsmcStep: simple shear (Lees-Edwards) needs sides periodic in x and y");
+    m_shear.emplace(m_setup.shear_rate, m_setup.grid.width, m_setup.grid.height);
+  }
 }
 
 void DsmcStep::track(agglomeration::AgglomerateTracker* tracker,
@@ -133,7 +138,12 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   m_parcels.sortByBin(binning);
   lap(m_times.sort);
   if (m_bodies) m_rigid.build(m_parcels, *m_tracker, m_tracking);
+  // A sheared box collides the peculiar velocities u - u_x(y): a pair of one sub-cell is taken
+  // to meet at one point (the Boltzmann collision), so the streaming difference across the
+  // sub-cell is not a relative velocity (docs/dsmc.md, "Simple shear").
+  if (m_shear) m_shear->toPeculiar(m_parcels.y(), m_parcels.u());
   m_collisions.collide(m_parcels, dt, m_setup.seed, m_step, m_bodies ? &m_rigid : nullptr);
+  if (m_shear) m_shear->toLab(m_parcels.y(), m_parcels.u());
   lap(m_times.collide);
   if (m_tracker) recordEvents();
   lap(m_times.bonds);
@@ -147,6 +157,12 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   m_motion.advance(m_parcels, gas, dt, m_exchange, extra);
   if (m_bodies) m_bodies->finish(m_parcels, gas, m_motion.drag(), dt, m_exchange, extra);
   lap(m_times.push);
+  if (m_shear) {  // the images at the end of the step; then the plain periodic wrap finds none left
+    m_shear->advance(dt);
+    const auto crossed = m_shear->wrap(m_parcels.x(), m_parcels.y(), m_parcels.u());
+    m_crossings.up += crossed.up;
+    m_crossings.down += crossed.down;
+  }
   m_boundaries.apply(m_parcels);
   lap(m_times.walls);
   if (m_tracker) {
@@ -205,6 +221,11 @@ void DsmcStep::save(hid_t group) const {
   m_parcels.save(core::h5::group(group, "parcels").id());
   balance().save(group);
   m_collisions.counters().save(core::h5::group(group, "counters").id());
+  if (m_shear) {  // the images' offset and the crossing counts: a restart continues both
+    core::h5::setAttribute(group, "lees_edwards_offset", m_shear->offset());
+    core::h5::setCount(group, "lees_edwards_up", m_crossings.up);
+    core::h5::setCount(group, "lees_edwards_down", m_crossings.down);
+  }
 }
 
 void DsmcStep::restore(hid_t group) {
@@ -221,5 +242,11 @@ void DsmcStep::restore(hid_t group) {
   }
   restore(core::h5::countAttribute(group, "particle_steps"), particles::ParcelBalance::restore(group),
           CollisionCounters::restore(core::h5::openGroup(group, "counters").id(), m_setup.grid.cells()));
+  if (m_shear) {
+    if (!core::h5::hasAttribute(group, ".", "lees_edwards_offset"))
+      throw core::ConfigError("box.shear_rate: the checkpoint was written without shear; its images cannot be continued");
+    m_shear->setOffset(core::h5::numberAttribute(group, ".", "lees_edwards_offset"));
+    m_crossings = {core::h5::countAttribute(group, "lees_edwards_up"), core::h5::countAttribute(group, "lees_edwards_down")};
+  }
 }
 }  // namespace riser::dsmc

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
 #include "particles/AgglomerateMotion.hpp"
+#include "particles/LeesEdwards.hpp"
 #include "dsmc/BodyTable.hpp"
 #include "dsmc/CohesiveForce.hpp"
 #include "dsmc/CollisionOperator.hpp"
@@ -50,6 +52,9 @@ struct DsmcStepSetup {
   const agglomeration::CohesionForceLaw* cohesion = nullptr;  ///< required if particles.cohesive_force
   Eigen::Vector2d gravity{0.0, -9.80665};
   std::uint64_t seed = 1;
+  /// Simple shear du_x/dy, 1/s, with Lees-Edwards images across the y faces (0: none, the
+  /// plain periodic or walled sides). Needs sides periodic in x and y; set by the periodic box.
+  double shear_rate = 0.0;
 
   /// Reads `particles:` (with `drag:`) and `collision:` from the root of the configuration.
   static DsmcStepSetup fromYaml(const core::Node& root, const core::Grid& grid,
@@ -131,6 +136,10 @@ class DsmcStep {
   };
   const StageTimes& stageTimes() const { return m_times; }
   void resetStageTimes() { m_times = {}; }
+  /// The Lees-Edwards images of a sheared box (nullptr when shear_rate = 0).
+  const particles::LeesEdwards* leesEdwards() const { return m_shear ? &*m_shear : nullptr; }
+  /// Parcels that crossed the top and the bottom face of a sheared box since construction.
+  const particles::LeesEdwardsCrossings& shearCrossings() const { return m_crossings; }
   /// Sum over real particles of m v (x, y, z), kg m/s.
   Eigen::Vector3d momentum() const;
   /// Sum over real particles of m |v|^2 / 2, J.
@@ -153,6 +162,8 @@ class DsmcStep {
   BodyTable m_rigid;                            ///< bodies colliding as one this step (move_as_one_body)
   std::uint64_t m_break_checks = 0;             ///< breakStretchedBonds passes so far (paces the tracker's reorder)
   StageTimes m_times;
+  std::optional<particles::LeesEdwards> m_shear;  ///< shear_rate != 0
+  particles::LeesEdwardsCrossings m_crossings;
 
   /// Breaks the tracked bonds longer than m_break_distance (minimum image across periodic sides).
   void breakStretchedBonds();

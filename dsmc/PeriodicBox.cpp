@@ -31,6 +31,8 @@ BoxParams BoxParams::fromYaml(const core::Node& node, double diameter) {
                           "slab depth (default one particle diameter); a cube's depth is its side");
   b.face_walls = node.choice("front_back", {"periodic", "wall"}, "periodic",
                              "the slab's faces z = 0 and z = depth (a cube is periodic)") == "wall";
+  b.shear_rate = node.quantity("shear_rate", "1/s", 0.0, core::Range::closed(-1e12, 1e12),
+                               "simple shear du_x/dy with Lees-Edwards images across the y faces (0: none)");
   if (b.cube && (node.has("depth") || b.face_walls))
     node.fail("shape", "a cube is periodic with depth = its side: drop box.depth and box.front_back");
   return b;
@@ -67,9 +69,11 @@ PeriodicBox::PeriodicBox(const core::Node& root, const agglomeration::CollisionR
   if (m_box.face_walls) sides.front_back.kind = core::BoundaryKind::Wall;
   auto setup = DsmcStepSetup::fromYaml(root, grid, sides, rule, seed);
   setup.gravity = {0.0, 0.0};
+  setup.shear_rate = m_box.shear_rate;
   m_fixed_dt = setup.particles.time_step;
   m_gas = std::make_unique<gas::QuiescentGas>(grid, 1.2, 1.5e-5, true, true);
   m_phase = std::make_unique<DsmcStep>(std::move(setup));
+  if (m_box.shear_rate != 0.0) m_phase->collisions().collectShearVirial(true);
   place(seed);
 }
 
@@ -130,6 +134,38 @@ void PeriodicBox::drawVelocities(std::uint64_t replica) {
     v[k] -= sv[b] / n[b];
     w[k] -= sw[b] / n[b];
   }
+  if (const auto* shear = m_phase->leesEdwards()) shear->toLab(y, u);  // the peculiar draw on the mean flow
+}
+
+double PeriodicBox::meanVelocity(double y) const {
+  const auto* shear = m_phase->leesEdwards();
+  return shear ? shear->meanVelocity(y) : 0.0;
+}
+
+double PeriodicBox::volume() const {
+  const auto& grid = m_phase->grid();
+  return grid.width * grid.height * grid.depth;
+}
+
+PeriodicBox::KineticStress PeriodicBox::kineticStress() const {
+  const auto& p = m_phase->parcels();
+  const auto y = p.y(), u = p.u(), v = p.v(), w = p.w();
+  KineticStress s;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double c = u[k] - meanVelocity(y[k]);
+    s.p_xx += c * c;
+    s.p_yy += v[k] * v[k];
+    s.p_zz += w[k] * w[k];
+    s.p_xy += c * v[k];
+  }
+  const double n = static_cast<double>(p.size());
+  s.theta = (s.p_xx + s.p_yy + s.p_zz) / (3.0 * n);
+  const double scale = m_phase->particles().real_per_parcel * m_phase->particles().mass() / volume();
+  s.p_xx *= scale;
+  s.p_yy *= scale;
+  s.p_zz *= scale;
+  s.p_xy *= scale;
+  return s;
 }
 
 double PeriodicBox::granularTemperature() const {
@@ -160,6 +196,7 @@ double PeriodicBox::collisionCellTemperature() const {
   // straight into the bin would chain every parcel's adds through memory.
   BinMoments run{0.0, 0.0, 0.0, 0.0, 0.0};
   std::uint32_t run_bin = 0;
+  const particles::LeesEdwards* shear = m_phase->leesEdwards();
   const auto flush = [&] {
     BinMoments& m = m_moments[run_bin];
     m.n += run.n;
@@ -175,11 +212,12 @@ double PeriodicBox::collisionCellTemperature() const {
       flush();
       run_bin = b;
     }
+    const double c = shear ? u[k] - shear->meanVelocity(y[k]) : u[k];  // peculiar in a sheared box
     run.n += 1.0;
-    run.su += u[k];
+    run.su += c;
     run.sv += v[k];
     run.sw += w[k];
-    run.s2 += u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+    run.s2 += c * c + v[k] * v[k] + w[k] * w[k];
   }
   flush();
   double sum = 0.0, dof = 0.0;
@@ -198,7 +236,7 @@ double PeriodicBox::collisionCellSonineA2() const {
   double m2 = 0.0, m4 = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const BinMoments& m = m_moments[m_locate(x[k], y[k], z[k])];
-    const double cu = u[k] - m.su / m.n, cv = v[k] - m.sv / m.n, cw = w[k] - m.sw / m.n;
+    const double cu = u[k] - meanVelocity(y[k]) - m.su / m.n, cv = v[k] - m.sv / m.n, cw = w[k] - m.sw / m.n;
     const double c2 = cu * cu + cv * cv + cw * cw;
     m2 += c2;
     m4 += c2 * c2;

@@ -5,12 +5,15 @@
 /// YAML (`box:` plus the usual `particles:` and `collision:` sections):
 ///   box: {parcels: 100000, solids_fraction: 0.01, granular_temperature: 1e-4 m^2/s^2,
 ///         cells: [8, 8], distribution: maxwellian | uniform, collision_time_fraction: 0.02,
-///         shape: slab | cube, depth: 1 um, front_back: periodic | wall}
+///         shape: slab | cube, depth: 1 um, front_back: periodic | wall, shear_rate: 0 1/s}
 /// A slab (default) is square with depth = one particle diameter (seed 000's monolayer) or
 /// `depth`, its faces periodic or walls; a cube is periodic in all three directions, its
 /// depth its side. The side follows from the parcel count and the solids fraction. With
 /// collision_time_fraction > 0 the particle step is that fraction of the current mean
-/// collision time 1/nu(theta) (adaptive, for cooling).
+/// collision time 1/nu(theta) (adaptive, for cooling). shear_rate != 0 shears the box in x
+/// with Lees-Edwards images across the y faces (particles/LeesEdwards.hpp): the mean flow is
+/// u_x = gamma (y - L_y/2), and every temperature below is then that of the peculiar
+/// velocities u - u_x(y) (docs/dsmc.md, "Simple shear").
 
 #include <memory>
 #include <string>
@@ -36,6 +39,7 @@ struct BoxParams {
   bool cube = false;                     ///< a 3D periodic cube instead of a slab
   double depth = 0.0;                    ///< slab depth, m (0: one particle diameter)
   bool face_walls = false;               ///< slab faces are walls (particles.wall_restitution)
+  double shear_rate = 0.0;               ///< du_x/dy, 1/s (0: no shear, Lees-Edwards off)
   /// Reads `box:`; `diameter` is the particle's (the default slab depth).
   static BoxParams fromYaml(const core::Node& box, double diameter);
 };
@@ -89,9 +93,20 @@ class PeriodicBox {
   double depthTemperature() const;
   /// nu of collisionsPerParticle() at the collision-cell theta, with g0 = 1 or Carnahan-Starling.
   double theoryCollisionsPerParticle() const;
-  /// Draws fresh velocities (the configured distribution, zero mean) for replica k of an
-  /// ensemble; positions are kept (they are uncorrelated with velocities).
+  /// Draws fresh velocities (the configured distribution, zero mean; a sheared box adds the
+  /// mean flow u_x(y)) for replica k of an ensemble; positions are kept (they are uncorrelated
+  /// with velocities).
   void drawVelocities(std::uint64_t replica);
+  /// The kinetic pressure tensor of the peculiar velocities c = v - u_x(y) e_x, P_ij =
+  /// (1/V) sum W m c_i c_j, Pa, and theta = <|c|^2>/3 (the sheared box's granular temperature).
+  struct KineticStress {
+    double theta = 0.0, p_xx = 0.0, p_yy = 0.0, p_zz = 0.0, p_xy = 0.0;
+  };
+  KineticStress kineticStress() const;
+  /// x-velocity of the mean flow at height y: gamma (y - L_y/2), 0 without shear, m/s.
+  double meanVelocity(double y) const;
+  /// Box volume, m^3.
+  double volume() const;
   /// Time step the next step() would take.
   double nextTimeStep() const;
   DsmcStep& phase() { return *m_phase; }

@@ -10,6 +10,7 @@ add_library(riser_particles
   GasSampler.cpp
   ParticleBoundaries.cpp
   Porosity.cpp
+  LeesEdwards.cpp
   AgglomerateMotion.cpp
   CellStatistics.cpp
   drag/DragLaws.cpp

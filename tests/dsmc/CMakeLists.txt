@@ -5,6 +5,10 @@ riser_add_test(dsmc_tests
           test_bond_counting.cpp
   LIBS riser_dsmc GSL::gsl
   LABELS dsmc TIMEOUT 300)
+riser_add_test(dsmc_shear_tests
+  SOURCES test_shear.cpp
+  LIBS riser_dsmc
+  LABELS dsmc TIMEOUT 300)
 riser_add_test(dsmc_verification_tests
   SOURCES test_verification.cpp
   LIBS riser_dsmc
@@ -20,6 +24,10 @@ target_compile_definitions(dsmc_long_tests PRIVATE RISER_TEST_DATA="${CMAKE_CURR
 foreach(case E08 E095 ProbabilitySchemeE06 MoreParcelsE06 Cube3dE09 Cube3dE07)
   add_test(NAME HaffLong.${case} COMMAND dsmc_long_tests --gtest_filter=HaffLong.${case})
   set_tests_properties(HaffLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 600 ENVIRONMENT "${RISER_TEST_ENV}")
+endforeach()
+foreach(case Cube3dE097 SlabE09)
+  add_test(NAME SimpleShearLong.${case} COMMAND dsmc_long_tests --gtest_filter=SimpleShearLong.${case})
+  set_tests_properties(SimpleShearLong.${case} PROPERTIES LABELS "dsmc;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
 add_executable(dsmc_verify run_verification.cpp)
 target_link_libraries(dsmc_verify PRIVATE riser_dsmc riser_warnings)

@@ -36,4 +36,20 @@ TEST(HaffLong, MoreParcelsE06) { EXPECT_TRUE(run("haff", {"box.parcels=80000", "
 TEST(HaffLong, Cube3dE09) { EXPECT_TRUE(run("haff_3d", {"particles.restitution=0.9"}).passed); }
 TEST(HaffLong, Cube3dE07) { EXPECT_TRUE(run("haff_3d", {"particles.restitution=0.7"}).passed); }
 
+// Simple shear (issue #19): the cube at e = 0.97 (gamma chosen for theta ~ 1e-4, as at 0.9),
+// with blocks of 100 collisions since theta relaxes at zeta ~ 0.02 nu; and the one-layer slab
+// (3D collisions of a monolayer: the same d = 3 theory) at e = 0.9. Tolerances as the fast case.
+TEST(SimpleShearLong, Cube3dE097) {
+  const auto r = run("simple_shear_3d", {"particles.restitution=0.97", "box.shear_rate=1198 1/s",
+                                         "verification.transient_collisions=300",
+                                         "verification.block_collisions=100", "verification.blocks=12"});
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
+}
+TEST(SimpleShearLong, SlabE09) {
+  const auto r = run("simple_shear", {});
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
+}
+
 }  // namespace

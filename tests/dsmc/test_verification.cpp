@@ -129,6 +129,20 @@ TEST(HaffSonine, FirstSonineCoefficientAndCoolingFactor) {
   EXPECT_NEAR(riser::dsmc::sonineCoolingFactor(sonineA2(0.4, 3)), 1.0 + 3.0 * 0.084691 / 16.0, 1e-6);
 }
 
+// 10. Simple shear in a 3D periodic cube (issue #19), e = 0.9, phi = 0.05, Enskog rate: the
+// steady theta/(gamma d)^2 of the peculiar velocities against the Grad solution of the
+// Boltzmann USF with the rate times chi (docs/dsmc.md, "Simple shear"); tolerance = 4 block
+// standard errors + the Grad solution's accuracy (input theory_accuracy, derived there). The
+// mean profile: every y bin's <u - gamma (y - L_y/2)> within 5 of its block standard errors
+// (t with blocks - 1 degrees of freedom: P(|t| > 5) ~ 1e-3 per bin), and the collisional
+// transfer of the point-collision DSMC is zero within 5 standard errors.
+TEST(SimpleShear, SteadyTemperatureInACubeAtE09) {
+  const auto r = run("simple_shear_3d");
+  EXPECT_TRUE(r.passed) << r.description;
+  EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
+  EXPECT_LT(std::abs(r.details.at("pxy_collisional_over_p")), 5.0 * r.details.at("pxy_collisional_over_p_se"));
+}
+
 // 3. Maxwellian: 2e5 parcels, kurtosis standard error sqrt(24/N) = 0.011 per component, so
 // +-0.05 is 4.5 sigma; the start is uniform (kurtosis 1.8), so passing needs real relaxation.
 TEST(Maxwellian, UniformStartRelaxesToGaussianKurtosis) {
