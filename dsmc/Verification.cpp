@@ -183,7 +183,10 @@ VerificationResult faceWallFlux(core::Config& cfg) {
 
 // 10. Steady simple shear with Lees-Edwards images: theta/(gamma d)^2 of the peculiar velocities
 // against the Grad solution of the Boltzmann USF with the rate times chi (docs/dsmc.md, "Simple
-// shear", S1-S7), block-averaged; tolerance = sigmas standard errors + the theory's accuracy.
+// shear", S1-S7), block-averaged; tolerance = sigmas standard errors + the theory's accuracy:
+// the first Sonine truncation (theory_accuracy, 1.6 %: the elastic hard-sphere viscosity's
+// first approximation against the converged one) plus |P_zz - P_yy|/p, the normal-stress
+// difference the 13-moment closure sets to zero, measured in the same run.
 VerificationResult simpleShear(core::Config& cfg) {
   const core::Node v = cfg.root().child("verification");
   ShearRunParams run;
@@ -193,8 +196,8 @@ VerificationResult simpleShear(core::Config& cfg) {
   run.blocks = v.integer("blocks", run.blocks, core::Range::closed(2, 10000), "averaging blocks");
   run.profile_bins = v.integer("profile_bins", run.profile_bins, core::Range::closed(1, 1000), "bins across y");
   const double sigmas = v.number("sigmas", 4.0, core::Range::positive(), "statistical part of the tolerance, in standard errors");
-  const double accuracy = v.number("theory_accuracy", 0.02, core::Range::closed(0.0, 1.0),
-                                   "relative accuracy of the Grad solution at these e (docs/dsmc.md)");
+  const double truncation = v.number("theory_accuracy", 0.016, core::Range::closed(0.0, 1.0),
+                                     "Sonine truncation part of the Grad solution's accuracy (docs/dsmc.md)");
   const double e = cfg.root().child("particles").number("restitution", 0.6, core::Range::restitution());
   agglomeration::InelasticRebound rule(e);
   PeriodicBox box(cfg.root(), rule);
@@ -207,6 +210,7 @@ VerificationResult simpleShear(core::Config& cfg) {
   const double collision_time = 1.0 / collisionsPerParticle(phi, d, chi, grad.theta * scale);
   const ShearMeasurement m = measureShear(box, run, collision_time);
   const double measured = m.theta / scale, se = m.theta_se / m.theta;
+  const double accuracy = truncation + std::abs(m.p_zz - m.p_yy) / m.pressure;
   VerificationResult r{"simple_shear", measured, grad.theta, std::abs(measured / grad.theta - 1.0),
                        sigmas * se + accuracy, false, {}, {}, {}};
   double worst_slip = 0.0;  // largest |<u - u_x(y)>| / its standard error over the bins
@@ -233,11 +237,11 @@ VerificationResult simpleShear(core::Config& cfg) {
   r.description = fmt::format(
       "steady theta/(gamma d)^2 of the peculiar velocities, e = {}, phi = {:.4g}, chi = {:.4g}, gamma = {:.4g} 1/s, vs "
       "the Grad solution {:.4g} (Navier-Stokes {:.4g}); {} blocks of {} collisions after {}, standard error "
-      "{:.2f}%, tolerance {} se + {:.1f}% theory; P_xy/p = {:.4f} kinetic (Grad {:.4f}) + {:.2g} +- {:.2g} "
+      "{:.2f}%, tolerance {} se + {:.2f}% theory (Sonine {:.1f}% + |P_zz - P_yy|/p); P_xy/p = {:.4f} kinetic (Grad {:.4f}) + {:.2g} +- {:.2g} "
       "collisional; P_xx, P_yy, P_zz / p = {:.4f}, {:.4f}, {:.4f} (Grad {:.4f}, {:.4f}); mean-profile bins "
       "within {:.2f} se of u_x = gamma (y - L_y/2); {} parcels, {} particle steps",
       e, phi, chi, gamma, grad.theta, ns.theta, run.blocks, run.block, run.transient, 100.0 * se, sigmas,
-      100.0 * accuracy, m.p_xy_kinetic / p, grad.p_xy, m.p_xy_collisional / p, m.p_xy_collisional_se / p,
+      100.0 * accuracy, 100.0 * truncation, m.p_xy_kinetic / p, grad.p_xy, m.p_xy_collisional / p, m.p_xy_collisional_se / p,
       m.p_xx / p, m.p_yy / p, m.p_zz / p, grad.p_xx, grad.p_yy, worst_slip, box.phase().parcels().size(),
       box.phase().stepIndex());
   return finish(r);

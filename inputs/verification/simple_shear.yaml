@@ -20,4 +20,4 @@ box:
   collision_time_fraction: 0.02
   shear_rate: 2209 1/s
 verification: {transient_collisions: 100, block_collisions: 30, blocks: 10, profile_bins: 8, sigmas: 4,
-               theory_accuracy: 0.02}
+               theory_accuracy: 0.016}

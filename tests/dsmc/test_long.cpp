@@ -39,6 +39,9 @@ TEST(HaffLong, Cube3dE07) { EXPECT_TRUE(run("haff_3d", {"particles.restitution=0
 // Simple shear (issue #19): the cube at e = 0.97 (gamma chosen for theta ~ 1e-4, as at 0.9),
 // with blocks of 100 collisions since theta relaxes at zeta ~ 0.02 nu; and the one-layer slab
 // (3D collisions of a monolayer: the same d = 3 theory) at e = 0.9. Tolerances as the fast case.
+// The slab's side is ~220 mean free paths (the cube's 29), so its mean-flow fluctuations outlive
+// the run (viscous time ~ (L/lambda)^2 collision times) and the blocks of its profile are not
+// independent: only its theta is checked (docs/dsmc.md, "Simple shear").
 TEST(SimpleShearLong, Cube3dE097) {
   const auto r = run("simple_shear_3d", {"particles.restitution=0.97", "box.shear_rate=1198 1/s",
                                          "verification.transient_collisions=300",
@@ -46,10 +49,6 @@ TEST(SimpleShearLong, Cube3dE097) {
   EXPECT_TRUE(r.passed) << r.description;
   EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
 }
-TEST(SimpleShearLong, SlabE09) {
-  const auto r = run("simple_shear", {});
-  EXPECT_TRUE(r.passed) << r.description;
-  EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
-}
+TEST(SimpleShearLong, SlabE09) { EXPECT_TRUE(run("simple_shear", {}).passed); }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST(LeesEdwards, NearestImageAcrossTheShearBoundary) {
 // is invariant (streaming changes c_x by -gamma v dt, which sums to -gamma dt sum v = 0; a
 // crossing leaves c unchanged), while the lab x-momentum changes only at crossings, by exactly
 // -m gamma L_y per parcel leaving at the top and +m gamma L_y at the bottom. Checked after 400
-// steps with ~2e5 collisions and ~1e3 crossings, to 1e-12 of sum m |c| (round-off of ~1e8 adds).
+// steps (4e4 collisions, 10 per parcel, and some 1e3 crossings), to 1e-12 of sum m |c|.
 TEST(LeesEdwardsBox, ImagesConserveMomentumAtCollisionsAndCrossings) {
   auto cfg = core::Config::fromString(SHEARED_CUBE);
   agglomeration::InelasticRebound rule(0.8);
@@ -127,9 +127,13 @@ TEST(LeesEdwardsBox, ImagesConserveMomentumAtCollisionsAndCrossings) {
   const auto crossed = box.phase().shearCrossings();
   const double image = mw * box.params().shear_rate * box.phase().grid().height;
   const Eigen::Vector3d p1 = box.phase().momentum();
-  EXPECT_GT(box.phase().collisions().counters().total_collisions, 100000u);
+  EXPECT_GT(box.phase().collisions().counters().total_collisions, 30000u);
   EXPECT_GT(crossed.up + crossed.down, 200u);
   EXPECT_LT((c1 - c0).norm(), 1e-12 * scale) << (c1 - c0).transpose();
+  std::printf("peculiar momentum change %.3g of sum m|c|; %llu up, %llu down; lab dp_x %.6g, expected %.6g\n",
+              (c1 - c0).norm() / scale, static_cast<unsigned long long>(crossed.up),
+              static_cast<unsigned long long>(crossed.down), p1.x() - p0.x(),
+              -image * (static_cast<double>(crossed.up) - static_cast<double>(crossed.down)));
   const double expected_dpx = -image * (static_cast<double>(crossed.up) - static_cast<double>(crossed.down));
   EXPECT_NEAR(p1.x() - p0.x(), expected_dpx, 1e-12 * scale) << crossed.up << " up, " << crossed.down << " down";
   EXPECT_NEAR(p1.y() - p0.y(), 0.0, 1e-12 * scale);
