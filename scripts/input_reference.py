@@ -45,7 +45,9 @@ selected by the shipped inputs are listed in the module documents (`docs/gas.md`
 
 Sections: `run`, `geometry`, `boundaries`, `gas`, `particles`, `cohesion`, `collision`,
 `agglomeration`, `postproc`. Verification cases (`inputs/verification/`) add `box` and
-`verification`; see docs/dsmc.md. Sweep files are described in the README ("Sweeps").
+`verification`; see docs/dsmc.md ("YAML keys read here"), where `box.shear_rate` (1/s, default
+0: no shear) shears a periodic box with Lees–Edwards images ("Simple shear"). Sweep files are
+described in the README ("Sweeps").
 
 """
 
