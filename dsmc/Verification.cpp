@@ -233,6 +233,8 @@ VerificationResult simpleShear(core::Config& cfg) {
                {"pyy_grad_over_p", grad.p_yy},
                {"profile_worst_slip_in_se", worst_slip},
                {"shear_rate", gamma},
+               {"parcels_per_subcell", static_cast<double>(box.phase().parcels().size()) /
+                                           static_cast<double>(box.phase().collisions().binning().bins())},
                {"theta", m.theta}};
   r.description = fmt::format(
       "steady theta/(gamma d)^2 of the peculiar velocities, e = {}, phi = {:.4g}, chi = {:.4g}, gamma = {:.4g} 1/s, vs "

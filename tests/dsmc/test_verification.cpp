@@ -132,15 +132,25 @@ TEST(HaffSonine, FirstSonineCoefficientAndCoolingFactor) {
 // 10. Simple shear in a 3D periodic cube (issue #19), e = 0.9, phi = 0.05, Enskog rate: the
 // steady theta/(gamma d)^2 of the peculiar velocities against the Grad solution of the
 // Boltzmann USF with the rate times chi (docs/dsmc.md, "Simple shear"); tolerance = 4 block
-// standard errors + the Grad solution's accuracy (input theory_accuracy, derived there). The
-// mean profile: every y bin's <u - gamma (y - L_y/2)> within 5 of its block standard errors
-// (t with blocks - 1 degrees of freedom: P(|t| > 5) ~ 1e-3 per bin), and the collisional
-// transfer of the point-collision DSMC is zero within 5 standard errors.
+// standard errors + the Grad solution's accuracy (1.6 % Sonine truncation + the measured
+// |P_zz - P_yy|/p, derived there). Here 1e4 parcels and 60 collisions of transient (the start is
+// at the steady theta within 3 %, and theta relaxes in 1/zeta ~ 16 collision times), ~4 s of CPU;
+// measured -2.5 % (se 0.34 %) against a tolerance of 5.0 %; the input's 2e4 parcels: -2.7 %.
+// The mean profile: every y bin's <u - gamma (y - L_y/2)> within 5 of its block standard errors
+// (t with 9 degrees of freedom: P(|t| > 5) ~ 1e-3 per bin); measured worst 1.2.
+// The collisional transfer of a point-collision DSMC vanishes but for re-collisions of a pair
+// (a fraction ~1/n of the events for n parcels per sub-cell, each carrying dp over ~ a mean free
+// path, so of order p/n): |P_xy^c|/p < 4 se + 1/n; measured -0.0045 +- 0.0013 with 1/n = 0.0027.
 TEST(SimpleShear, SteadyTemperatureInACubeAtE09) {
-  const auto r = run("simple_shear_3d");
+  const auto r = run("simple_shear_3d", {"box.parcels=10000", "verification.transient_collisions=60"});
   EXPECT_TRUE(r.passed) << r.description;
   EXPECT_LT(r.details.at("profile_worst_slip_in_se"), 5.0) << r.description;
-  EXPECT_LT(std::abs(r.details.at("pxy_collisional_over_p")), 5.0 * r.details.at("pxy_collisional_over_p_se"));
+  EXPECT_LT(std::abs(r.details.at("pxy_collisional_over_p")),
+            4.0 * r.details.at("pxy_collisional_over_p_se") + 1.0 / r.details.at("parcels_per_subcell"));
+  // The shear stress against Grad's with the same stated accuracy (measured -0.3350 vs -0.3311).
+  EXPECT_NEAR(r.details.at("pxy_kinetic_over_p"), r.details.at("pxy_grad_over_p"),
+              4.0 * r.details.at("pxy_kinetic_over_p_se") +
+                  r.details.at("theory_accuracy") * std::abs(r.details.at("pxy_grad_over_p")));
 }
 
 // 3. Maxwellian: 2e5 parcels, kurtosis standard error sqrt(24/N) = 0.011 per component, so
