@@ -218,6 +218,7 @@ VerificationResult simpleShear(core::Config& cfg) {
     worst_slip = std::max(worst_slip, std::abs(m.bin_slip[j]) / m.bin_slip_se[j]);
   const double p = m.pressure;
   r.details = {{"theta_se_relative", se},
+               {"theory_accuracy", accuracy},
                {"theta_navier_stokes", ns.theta},
                {"reduced_shear_measured", gamma / (shearFrequencyPerSqrtTheta(phi, chi, d) * std::sqrt(m.theta))},
                {"reduced_shear_grad", grad.reduced_shear},
