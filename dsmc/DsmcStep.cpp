@@ -244,9 +244,11 @@ void DsmcStep::restore(hid_t group) {
           CollisionCounters::restore(core::h5::openGroup(group, "counters").id(), m_setup.grid.cells()));
   if (m_shear) {
     if (!core::h5::hasAttribute(group, ".", "lees_edwards_offset"))
-      throw core::ConfigError("box.shear_rate: the checkpoint was written without shear; its images cannot be continued");
+      throw core::ConfigError(
+          "box.shear_rate: the checkpoint was written without shear; its images cannot be continued");
     m_shear->setOffset(core::h5::numberAttribute(group, ".", "lees_edwards_offset"));
-    m_crossings = {core::h5::countAttribute(group, "lees_edwards_up"), core::h5::countAttribute(group, "lees_edwards_down")};
+    m_crossings = {core::h5::countAttribute(group, "lees_edwards_up"),
+                   core::h5::countAttribute(group, "lees_edwards_down")};
   }
 }
 }  // namespace riser::dsmc

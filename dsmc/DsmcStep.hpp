@@ -23,16 +23,16 @@
 #include "agglomeration/CollisionRule.hpp"
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
-#include "particles/AgglomerateMotion.hpp"
-#include "particles/LeesEdwards.hpp"
 #include "dsmc/BodyTable.hpp"
 #include "dsmc/CohesiveForce.hpp"
 #include "dsmc/CollisionOperator.hpp"
+#include "gas/GasField.hpp"
+#include "particles/AgglomerateMotion.hpp"
+#include "particles/LeesEdwards.hpp"
 #include "particles/Parcels.hpp"
 #include "particles/ParticleBoundaries.hpp"
 #include "particles/ParticleMotion.hpp"
 #include "particles/ParticleParams.hpp"
-#include "gas/GasField.hpp"
 
 namespace riser::core {
 class Node;

@@ -21,11 +21,11 @@ struct ShearRunParams {
 
 /// Time averages with their block standard errors (sd of the block means / sqrt(blocks)).
 struct ShearMeasurement {
-  double theta = 0.0, theta_se = 0.0;                    ///< m^2/s^2
-  double p_xy_kinetic = 0.0, p_xy_kinetic_se = 0.0;      ///< Pa
+  double theta = 0.0, theta_se = 0.0;                        ///< m^2/s^2
+  double p_xy_kinetic = 0.0, p_xy_kinetic_se = 0.0;          ///< Pa
   double p_xy_collisional = 0.0, p_xy_collisional_se = 0.0;  ///< Pa
-  double p_xx = 0.0, p_yy = 0.0, p_zz = 0.0;             ///< kinetic, Pa
-  double pressure = 0.0;                                 ///< (P_xx + P_yy + P_zz)/3, Pa
+  double p_xx = 0.0, p_yy = 0.0, p_zz = 0.0;                 ///< kinetic, Pa
+  double pressure = 0.0;                                     ///< (P_xx + P_yy + P_zz)/3, Pa
   /// Per y bin: centre, time-mean peculiar x-velocity <u - u_x(y)>, and its standard error.
   std::vector<double> bin_y, bin_slip, bin_slip_se;
   std::vector<double> block_theta;  ///< each block's mean theta

@@ -11,8 +11,8 @@ namespace riser::dsmc {
 
 /// Steady USF in units of p = n m theta (stresses) and of (gamma d)^2 (temperature).
 struct UniformShear {
-  double reduced_shear = 0.0;  ///< a* = gamma / nu0, nu0 = p/eta0 (S1)
-  double theta = 0.0;          ///< theta / (gamma d)^2
+  double reduced_shear = 0.0;                             ///< a* = gamma / nu0, nu0 = p/eta0 (S1)
+  double theta = 0.0;                                     ///< theta / (gamma d)^2
   double p_xx = 0.0, p_yy = 0.0, p_zz = 0.0, p_xy = 0.0;  ///< P_ij / p
 };
 

@@ -192,17 +192,21 @@ VerificationResult simpleShear(core::Config& cfg) {
   ShearRunParams run;
   run.transient = v.number("transient_collisions", run.transient, core::Range::positive(),
                            "collisions per particle (at the theory's theta) before averaging");
-  run.block = v.number("block_collisions", run.block, core::Range::positive(), "collisions per particle per block");
+  run.block =
+      v.number("block_collisions", run.block, core::Range::positive(), "collisions per particle per block");
   run.blocks = v.integer("blocks", run.blocks, core::Range::closed(2, 10000), "averaging blocks");
-  run.profile_bins = v.integer("profile_bins", run.profile_bins, core::Range::closed(1, 1000), "bins across y");
-  const double sigmas = v.number("sigmas", 4.0, core::Range::positive(), "statistical part of the tolerance, in standard errors");
+  run.profile_bins =
+      v.integer("profile_bins", run.profile_bins, core::Range::closed(1, 1000), "bins across y");
+  const double sigmas = v.number("sigmas", 4.0, core::Range::positive(),
+                                 "statistical part of the tolerance, in standard errors");
   const double truncation = v.number("theory_accuracy", 0.016, core::Range::closed(0.0, 1.0),
                                      "Sonine truncation part of the Grad solution's accuracy (docs/dsmc.md)");
   const double e = cfg.root().child("particles").number("restitution", 0.6, core::Range::restitution());
   agglomeration::InelasticRebound rule(e);
   PeriodicBox box(cfg.root(), rule);
   const double gamma = box.params().shear_rate;
-  if (gamma == 0.0) cfg.root().child("box").fail("shear_rate", "the simple_shear case needs box.shear_rate != 0");
+  if (gamma == 0.0)
+    cfg.root().child("box").fail("shear_rate", "the simple_shear case needs box.shear_rate != 0");
   const double phi = box.solidsFraction(), d = box.phase().particles().diameter;
   const double chi = box.phase().collisions().params().enskog ? carnahanStarling(phi) : 1.0;
   const UniformShear grad = gradUniformShear(e, phi, chi), ns = navierStokesUniformShear(e, phi, chi);
@@ -211,42 +215,52 @@ VerificationResult simpleShear(core::Config& cfg) {
   const ShearMeasurement m = measureShear(box, run, collision_time);
   const double measured = m.theta / scale, se = m.theta_se / m.theta;
   const double accuracy = truncation + std::abs(m.p_zz - m.p_yy) / m.pressure;
-  VerificationResult r{"simple_shear", measured, grad.theta, std::abs(measured / grad.theta - 1.0),
-                       sigmas * se + accuracy, false, {}, {}, {}};
+  VerificationResult r{"simple_shear",
+                       measured,
+                       grad.theta,
+                       std::abs(measured / grad.theta - 1.0),
+                       sigmas * se + accuracy,
+                       false,
+                       {},
+                       {},
+                       {}};
   double worst_slip = 0.0;  // largest |<u - u_x(y)>| / its standard error over the bins
   for (std::size_t j = 0; j < m.bin_slip.size(); ++j)
     worst_slip = std::max(worst_slip, std::abs(m.bin_slip[j]) / m.bin_slip_se[j]);
   const double p = m.pressure;
-  r.details = {{"theta_se_relative", se},
-               {"theory_accuracy", accuracy},
-               {"theta_navier_stokes", ns.theta},
-               {"reduced_shear_measured", gamma / (shearFrequencyPerSqrtTheta(phi, chi, d) * std::sqrt(m.theta))},
-               {"reduced_shear_grad", grad.reduced_shear},
-               {"pxy_kinetic_over_p", m.p_xy_kinetic / p},
-               {"pxy_kinetic_over_p_se", m.p_xy_kinetic_se / p},
-               {"pxy_collisional_over_p", m.p_xy_collisional / p},
-               {"pxy_collisional_over_p_se", m.p_xy_collisional_se / p},
-               {"pxy_grad_over_p", grad.p_xy},
-               {"pxx_over_p", m.p_xx / p},
-               {"pyy_over_p", m.p_yy / p},
-               {"pzz_over_p", m.p_zz / p},
-               {"pxx_grad_over_p", grad.p_xx},
-               {"pyy_grad_over_p", grad.p_yy},
-               {"profile_worst_slip_in_se", worst_slip},
-               {"shear_rate", gamma},
-               {"parcels_per_subcell", static_cast<double>(box.phase().parcels().size()) /
-                                           static_cast<double>(box.phase().collisions().binning().bins())},
-               {"theta", m.theta}};
+  r.details = {
+      {"theta_se_relative", se},
+      {"theory_accuracy", accuracy},
+      {"theta_navier_stokes", ns.theta},
+      {"reduced_shear_measured", gamma / (shearFrequencyPerSqrtTheta(phi, chi, d) * std::sqrt(m.theta))},
+      {"reduced_shear_grad", grad.reduced_shear},
+      {"pxy_kinetic_over_p", m.p_xy_kinetic / p},
+      {"pxy_kinetic_over_p_se", m.p_xy_kinetic_se / p},
+      {"pxy_collisional_over_p", m.p_xy_collisional / p},
+      {"pxy_collisional_over_p_se", m.p_xy_collisional_se / p},
+      {"pxy_grad_over_p", grad.p_xy},
+      {"pxx_over_p", m.p_xx / p},
+      {"pyy_over_p", m.p_yy / p},
+      {"pzz_over_p", m.p_zz / p},
+      {"pxx_grad_over_p", grad.p_xx},
+      {"pyy_grad_over_p", grad.p_yy},
+      {"profile_worst_slip_in_se", worst_slip},
+      {"shear_rate", gamma},
+      {"parcels_per_subcell", static_cast<double>(box.phase().parcels().size()) /
+                                  static_cast<double>(box.phase().collisions().binning().bins())},
+      {"theta", m.theta}};
   r.description = fmt::format(
-      "steady theta/(gamma d)^2 of the peculiar velocities, e = {}, phi = {:.4g}, chi = {:.4g}, gamma = {:.4g} 1/s, vs "
+      "steady theta/(gamma d)^2 of the peculiar velocities, e = {}, phi = {:.4g}, chi = {:.4g}, gamma = "
+      "{:.4g} 1/s, vs "
       "the Grad solution {:.4g} (Navier-Stokes {:.4g}); {} blocks of {} collisions after {}, standard error "
-      "{:.2f}%, tolerance {} se + {:.2f}% theory (Sonine {:.1f}% + |P_zz - P_yy|/p); P_xy/p = {:.4f} kinetic (Grad {:.4f}) + {:.2g} +- {:.2g} "
+      "{:.2f}%, tolerance {} se + {:.2f}% theory (Sonine {:.1f}% + |P_zz - P_yy|/p); P_xy/p = {:.4f} kinetic "
+      "(Grad {:.4f}) + {:.2g} +- {:.2g} "
       "collisional; P_xx, P_yy, P_zz / p = {:.4f}, {:.4f}, {:.4f} (Grad {:.4f}, {:.4f}); mean-profile bins "
       "within {:.2f} se of u_x = gamma (y - L_y/2); {} parcels, {} particle steps",
       e, phi, chi, gamma, grad.theta, ns.theta, run.blocks, run.block, run.transient, 100.0 * se, sigmas,
-      100.0 * accuracy, 100.0 * truncation, m.p_xy_kinetic / p, grad.p_xy, m.p_xy_collisional / p, m.p_xy_collisional_se / p,
-      m.p_xx / p, m.p_yy / p, m.p_zz / p, grad.p_xx, grad.p_yy, worst_slip, box.phase().parcels().size(),
-      box.phase().stepIndex());
+      100.0 * accuracy, 100.0 * truncation, m.p_xy_kinetic / p, grad.p_xy, m.p_xy_collisional / p,
+      m.p_xy_collisional_se / p, m.p_xx / p, m.p_yy / p, m.p_zz / p, grad.p_xx, grad.p_yy, worst_slip,
+      box.phase().parcels().size(), box.phase().stepIndex());
   return finish(r);
 }
 

@@ -24,7 +24,8 @@ LeesEdwards::LeesEdwards(double shear_rate, double width, double height)
 void LeesEdwards::advance(double dt) { m_offset = periodic(m_offset + imageVelocity() * dt, m_width); }
 
 void LeesEdwards::setOffset(double offset) {
-  if (!(offset >= 0.0 && offset < m_width)) throw std::invalid_argument("LeesEdwards: offset outside [0, L_x)");
+  if (!(offset >= 0.0 && offset < m_width))
+    throw std::invalid_argument("LeesEdwards: offset outside [0, L_x)");
   m_offset = offset;
 }
 
@@ -64,7 +65,7 @@ void LeesEdwards::toLab(std::span<const double> y, std::span<double> u) const {
 
 LeesEdwardsImage LeesEdwards::nearestImage(double y_a, double y_b) const {
   const double dy = y_a - y_b;
-  if (dy > 0.5 * m_height) return {m_offset, m_height, imageVelocity()};     // b's image above
+  if (dy > 0.5 * m_height) return {m_offset, m_height, imageVelocity()};      // b's image above
   if (dy < -0.5 * m_height) return {-m_offset, -m_height, -imageVelocity()};  // b's image below
   return {};
 }

@@ -135,7 +135,8 @@ TEST(LeesEdwardsBox, ImagesConserveMomentumAtCollisionsAndCrossings) {
               static_cast<unsigned long long>(crossed.down), p1.x() - p0.x(),
               -image * (static_cast<double>(crossed.up) - static_cast<double>(crossed.down)));
   const double expected_dpx = -image * (static_cast<double>(crossed.up) - static_cast<double>(crossed.down));
-  EXPECT_NEAR(p1.x() - p0.x(), expected_dpx, 1e-12 * scale) << crossed.up << " up, " << crossed.down << " down";
+  EXPECT_NEAR(p1.x() - p0.x(), expected_dpx, 1e-12 * scale)
+      << crossed.up << " up, " << crossed.down << " down";
   EXPECT_NEAR(p1.y() - p0.y(), 0.0, 1e-12 * scale);
   EXPECT_NEAR(p1.z() - p0.z(), 0.0, 1e-12 * scale);
 }
@@ -148,7 +149,8 @@ TEST(LeesEdwardsBox, ImagesConserveMomentumAtCollisionsAndCrossings) {
 // 0.194581, theta/(gamma d)^2 = 20.4871 and 69.6208 at e = 0.9 and 0.97, phi = 0.05 with CS chi.
 TEST(ShearTheory, GradAndNavierStokesBalanceHeatingAndCooling) {
   for (const double e : {0.5, 0.9, 0.97}) {
-    for (const auto& s : {dsmc::gradUniformShear(e, 0.05, 1.2), dsmc::navierStokesUniformShear(e, 0.05, 1.2)}) {
+    for (const auto& s :
+         {dsmc::gradUniformShear(e, 0.05, 1.2), dsmc::navierStokesUniformShear(e, 0.05, 1.2)}) {
       EXPECT_NEAR(-s.reduced_shear * s.p_xy, 1.5 * dsmc::coolingRate(e), 1e-14) << e;
       EXPECT_NEAR(s.p_xx + s.p_yy + s.p_zz, 3.0, 1e-14) << e;
     }
