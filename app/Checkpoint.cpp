@@ -12,6 +12,8 @@
 #include <stdexcept>
 
 #include "app/Simulation.hpp"
+#include "core/Config.hpp"
+#include "core/FileErrors.hpp"
 #include "core/Hdf5.hpp"
 
 namespace riser::app {
@@ -27,7 +29,7 @@ constexpr std::int64_t CHECKPOINT_VERSION = 2;
 
 void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint& written) const {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     h5::File f(tmp, h5::Mode::Create);
     const hid_t root = f.id();
     h5::setAttribute(root, "checkpoint_version", CHECKPOINT_VERSION);
@@ -41,18 +43,39 @@ void Simulation::saveCheckpoint(const std::string& path, const core::ResumePoint
     h5::writeArray(root, "solids_fraction_samples", m_solids_fraction_samples, {m_solids_fraction_samples.size()}, "1");
     m_particles->save(h5::group(root, "particles").id());
     m_gas->save(h5::group(root, "gas").id());
-    f.flush();
+    f.close();
+  } catch (const h5::Error& e) {
+    // The previous checkpoint is untouched; the partial one goes, and the space it took.
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw core::WriteError(
+        fmt::format("cannot write {} ({}); the previous checkpoint is kept", path, e.what()));
   }
   fs::rename(tmp, path);
 }
 
 core::ResumePoint Simulation::loadCheckpoint(const std::string& path) {
+  try {
+    return restoreCheckpoint(path);
+  } catch (const core::ConfigError&) {
+    throw;  // the configuration does not fit the checkpoint: the configuration's error
+  } catch (const core::BadFile&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // Truncated, a checksum failed (HDF5 checks every piece of metadata and every array of a
+    // checkpoint, core/Hdf5.hpp), or a part is missing: nothing of it is used.
+    throw core::BadFile(
+        fmt::format("{} is damaged or incomplete, nothing was continued: {}", path, e.what()));
+  }
+}
+
+core::ResumePoint Simulation::restoreCheckpoint(const std::string& path) {
   h5::File f(path, h5::Mode::Read);
   const hid_t root = f.id();
   const auto version = static_cast<std::int64_t>(h5::numberAttribute(root, ".", "checkpoint_version"));
   if (version != CHECKPOINT_VERSION) {
-    throw std::runtime_error(fmt::format("{}: checkpoint version {}, this riser reads version {}", path, version,
-                                         CHECKPOINT_VERSION));
+    throw core::BadFile(fmt::format("{}: checkpoint version {}, this riser reads version {}", path, version,
+                                    CHECKPOINT_VERSION));
   }
   m_particles->restore(h5::openGroup(root, "particles").id());
   m_gas_steps = h5::countAttribute(root, "gas_steps");

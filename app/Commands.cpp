@@ -20,6 +20,7 @@
 #include "app/CaseEstimates.hpp"
 #include "app/Simulation.hpp"
 #include "app/Sweep.hpp"
+#include "core/FileErrors.hpp"
 #include "core/RunOutput.hpp"
 #include "dsmc/DsmcStep.hpp"
 #include "postproc/RunPost.hpp"
@@ -151,10 +152,11 @@ std::string collisionText(const particles::CollisionCounts& t) {
 }
 
 nlohmann::json summaryJson(const Case& c, const CaseEstimates& d, const RunTotals& t, const Simulation& sim,
-                           const std::string& status) {
+                           const std::string& status, const std::string& message = "") {
   const auto& b = sim.balance();
   nlohmann::json j;
   j["status"] = status;
+  if (!message.empty()) j["status_message"] = message;
   j["simulated_time_s"] = t.simulated_time;
   j["wall_time_s"] = t.wall_time;
   j["gas_steps"] = t.gas_steps;
@@ -182,6 +184,17 @@ nlohmann::json summaryJson(const Case& c, const CaseEstimates& d, const RunTotal
   return j;
 }
 
+/// The output of the run in `dir`, reopened to continue it from a checkpoint: a run.h5 that
+/// HDF5 cannot open (truncated, damaged) cannot be continued and is bad input.
+std::unique_ptr<core::RunOutput> reopenRun(const fs::path& dir, const core::Grid& grid,
+                                           const core::ResumePoint& at) {
+  try {
+    return std::make_unique<core::RunOutput>(dir, grid, at);
+  } catch (const core::h5::Error& e) {
+    throw core::BadFile(fmt::format("the run in {} cannot be continued: {}", dir.string(), e.what()));
+  }
+}
+
 }  // namespace
 
 int commandRun(const RunOptions& options) {
@@ -196,6 +209,7 @@ int commandRun(const RunOptions& options) {
     throw core::ConfigError(fmt::format("--restart {}: no checkpoint.h5 there", dir.string()));
   }
   Case c = Case::load(restart ? (dir / "config.yaml").string() : options.config, options.overrides);
+  core::prepareOutputDirectory(dir);
   const int threads = options.threads.value_or(c.run.threads);
   if (threads > 0) omp_set_num_threads(threads);
   const CaseEstimates derived = CaseEstimates::of(c);
@@ -203,7 +217,7 @@ int commandRun(const RunOptions& options) {
   std::unique_ptr<core::RunOutput> out;
   if (restart) {
     const core::ResumePoint at = sim.loadCheckpoint((dir / "checkpoint.h5").string());
-    out = std::make_unique<core::RunOutput>(dir, c.grid, at);
+    out = reopenRun(dir, c.grid, at);
   } else {
     out = std::make_unique<core::RunOutput>(dir, c.grid, options.overwrite);
     fs::remove(dir / "checkpoint.h5");
@@ -232,23 +246,44 @@ int commandRun(const RunOptions& options) {
   progress.logTo([progress_log](const std::string& line) { progress_log->info("progress: {}", line); });
   RunTotals totals;
   std::string status = "completed";
+  // A run that cannot go on: the reason goes to run.log, to run.h5's status and to
+  // summary.json, each as far as the disk still takes them.
+  auto stopFailed = [&](const std::string& reason, bool can_continue) {
+    log->error("run stopped: {}", reason);
+    if (const std::string s = sim.gasConvergence().summary(); !s.empty()) log->warn("{}", s);
+    try {
+      out->finish(core::RunStatus::Failed, reason);
+      core::writeFileAtomically(dir / "summary.json",
+                                summaryJson(c, derived, totals, sim, "failed", reason).dump(2) + "\n");
+    } catch (const core::WriteError& e) {
+      log->error("{}", e.what());
+    }
+    if (out->damaged()) {
+      log->error("{} is left as the failed write left it; no run.h5 was made from it",
+                 out->h5Path().string());
+    } else {
+      log->error("everything up to the last sample is kept in {}", out->h5Path().string());
+    }
+    if (can_continue && fs::exists(dir / "checkpoint.h5")) {
+      log->error("once there is room, continue from the last checkpoint: riser run --restart {}",
+                 dir.string());
+    }
+    return EXIT_RUN_FAILED;
+  };
   try {
     totals = sim.run(*out, &progress, g_stop, (dir / "checkpoint.h5").string());
-  } catch (const BlowUp& e) {
-    log->error("run stopped: {}", e.what());
-    if (const std::string s = sim.gasConvergence().summary(); !s.empty()) log->warn("{}", s);
-    out->finish(core::RunStatus::Failed, e.what());
+    if (g_stop.load()) status = "interrupted";
+    out->finish(status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
+                status == "completed"
+                    ? ""
+                    : "stopped by a signal; continue with riser run --restart " + dir.string());
     core::writeFileAtomically(dir / "summary.json",
-                              summaryJson(c, derived, totals, sim, "failed").dump(2) + "\n");
-    log->error("everything up to the last sample is kept in {}", (dir / "run.h5").string());
-    return EXIT_RUN_FAILED;
+                              summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
+  } catch (const BlowUp& e) {
+    return stopFailed(e.what(), false);
+  } catch (const core::WriteError& e) {
+    return stopFailed(e.what(), true);
   }
-  if (g_stop.load()) status = "interrupted";
-  out->finish(
-      status == "completed" ? core::RunStatus::Completed : core::RunStatus::Interrupted,
-      status == "completed" ? "" : "stopped by a signal; continue with riser run --restart " + dir.string());
-  core::writeFileAtomically(dir / "summary.json",
-                            summaryJson(c, derived, totals, sim, status).dump(2) + "\n");
   log->info("{}: t = {:.4g} s reached in {:.1f} s wall, {:.3g} parcel-steps/s, {}", status,
             totals.simulated_time, totals.wall_time, totals.parcel_steps_per_second,
             collisionText(sim.particles().counters()));

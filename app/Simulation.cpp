@@ -39,7 +39,7 @@ constexpr const char* RECOLLISIONS = "bonded_recollisions";
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
     {"x", "m"},   {"y", "m"},           {"z", "m"},        {"u", "m/s"},
     {"v", "m/s"}, {"w", "m/s"},         {"diameter", "m"},
-    {"id", "1"},  {"agglomerate", "1"}, {"size_distribution", "1"}};
+    {"id", "1"},  {"agglomerate", "1"}, {"size_distribution", "1", false}};
 
 }  // namespace
 

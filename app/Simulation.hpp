@@ -69,10 +69,12 @@ class Simulation {
                 const std::string& checkpoint = {});
 
   /// Writes everything needed to continue bit-identically to `path` (atomically: a
-  /// temporary file renamed), with the output's sample counts (app/Checkpoint.cpp).
+  /// temporary file renamed), with the output's sample counts (app/Checkpoint.cpp). If it
+  /// cannot be written (disk full), throws core::WriteError and leaves the previous one.
   void saveCheckpoint(const std::string& path, const core::ResumePoint& written) const;
   /// Restores a checkpoint written by saveCheckpoint() into this freshly built simulation
-  /// of the same case; returns the sample counts to truncate the output to.
+  /// of the same case; returns the sample counts to truncate the output to. A checkpoint
+  /// that is truncated, damaged (a checksum fails) or of another version is core::BadFile.
   core::ResumePoint loadCheckpoint(const std::string& path);
 
   const particles::Parcels& parcels() const { return m_particles->parcels(); }
@@ -87,6 +89,7 @@ class Simulation {
 
  private:
   void gasStep();
+  core::ResumePoint restoreCheckpoint(const std::string& path);
   void declareOutputs(core::RunOutput& out) const;
   void writeSeries(core::RunOutput& out);
   void writeFields(core::RunOutput& out);

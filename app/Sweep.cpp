@@ -22,6 +22,7 @@
 
 #include "agglomeration/DimensionlessGroups.hpp"
 #include "core/Config.hpp"
+#include "core/RunLock.hpp"
 #include "core/RunOutput.hpp"
 #include "postproc/Statistics.hpp"
 
@@ -286,6 +287,16 @@ int recordCaseEnd(const SweepSpec& spec, const SweepCase& c, int status, std::ch
   return code;
 }
 
+/// Waits (up to a minute) for a riser still writing the case in `dir` to end. A sweep that
+/// was killed sends its running cases SIGTERM, and they take a moment to write their
+/// checkpoints; a sweep resumed at once would otherwise see its cases refused.
+void awaitPreviousWriter(const fs::path& dir) {
+  for (int k = 0; k < 600 && core::RunLock::holder(dir); ++k) {
+    if (k == 0) std::fprintf(stdout, "sweep: waiting for the riser still writing %s to stop\n", dir.c_str());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+
 bool caseCompleted(const fs::path& dir) { return fs::exists(dir / "run.h5") && fs::exists(dir / "summary.json"); }
 
 int defaultThreads(const SweepSpec& spec, int jobs) {
@@ -312,7 +323,8 @@ void drawOverlay(const SweepSpec& spec) {
 // ---- running -------------------------------------------------------------------------
 
 int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
-  fs::create_directories(spec.output);
+  core::prepareOutputDirectory(spec.output);
+  const core::RunLock lock(spec.output, core::LockScope::Sweep);  // before the manifest is touched
   {
     ManifestLock lock(spec.output);
     json previous = options.resume ? readManifest(spec.output) : json::object();
@@ -342,6 +354,7 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepCase& c = *todo[next++];
+      awaitPreviousWriter(spec.output / c.name);
       const bool restart = options.resume && fs::exists(spec.output / c.name / "checkpoint.h5");
       running[launchCase(spec, c, options.riser, threads, restart)] = {&c, std::chrono::steady_clock::now()};
     }
@@ -363,7 +376,8 @@ int runSweep(const SweepSpec& spec, const SweepRunOptions& options) {
 
 int runSweepCase(const SweepSpec& spec, std::size_t index, const std::string& riser, int threads) {
   if (index >= spec.cases.size()) throw std::runtime_error(fmt::format("case index {} out of range", index));
-  fs::create_directories(spec.output);
+  core::prepareOutputDirectory(spec.output);
+  const core::RunLock sweep_lock(spec.output, core::LockScope::SweepCase);
   {
     ManifestLock lock(spec.output);
     writeManifest(spec.output, initialManifest(spec, readManifest(spec.output)));
@@ -371,6 +385,7 @@ int runSweepCase(const SweepSpec& spec, std::size_t index, const std::string& ri
   const SweepCase& c = spec.cases[index];
   const fs::path dir = spec.output / c.name;
   if (readManifest(spec.output)["cases"][c.name]["state"] == "done" && caseCompleted(dir)) return 0;
+  awaitPreviousWriter(dir);
   const bool restart = fs::exists(dir / "checkpoint.h5");
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = launchCase(spec, c, riser, threads > 0 ? threads : defaultThreads(spec, 1), restart);

@@ -1,7 +1,9 @@
-/// \file The `riser` command line. Exit status: 0 success, 2 bad input, 1 failed run.
+/// \file The `riser` command line. Exit status: 0 success, 2 bad input (a configuration, or a
+/// file or directory riser cannot use: core::BadFile), 1 failed run.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -12,6 +14,7 @@
 
 #include "app/Commands.hpp"
 #include "core/Config.hpp"
+#include "core/FileErrors.hpp"
 
 namespace {
 /// OpenMP threads that spin at barriers steal the cores of everything else running on the
@@ -28,6 +31,10 @@ void sleepAtBarriersUnlessChosen(char** argv) {
 
 int main(int argc, char** argv) {
   sleepAtBarriersUnlessChosen(argv);
+  // At a file-size limit (ulimit -f) the kernel kills a writer with SIGXFSZ unless it ignores
+  // it; ignored, the write fails with EFBIG, and the run stops as failed with a message,
+  // keeping its files readable (core/SpaceReserve.hpp) instead of dying mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   using namespace riser::app;
   CLI::App cli{"riser-dsmc: Euler–Lagrange DSMC simulation of cohesive micro-particles in a riser"};
   cli.set_version_flag("--version", std::string("riser-dsmc ") + RISER_VERSION);
@@ -135,6 +142,9 @@ int main(int argc, char** argv) {
     if (*hamaker_cmd) return commandHamaker(hamaker);
     if (*verify_cmd) return commandVerify(verify);
   } catch (const riser::core::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return EXIT_BAD_INPUT;
+  } catch (const riser::core::BadFile& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return EXIT_BAD_INPUT;
   } catch (const std::exception& e) {

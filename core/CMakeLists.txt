@@ -10,6 +10,7 @@ add_library(riser_core
   RootFinding.cpp
   RunLock.cpp
   RunOutput.cpp
+  SpaceReserve.cpp
   Units.cpp
 )
 target_include_directories(riser_core PUBLIC ${PROJECT_SOURCE_DIR} ${RANDOM123_INCLUDE_DIR})

@@ -1,21 +1,47 @@
 #include "core/Hdf5.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace riser::core::h5 {
 namespace {
 
+// HDF5 closes the files still open when the program exits. A file whose writes failed (disk
+// full) cannot be closed, and closing it again at exit crashed riser (SIGSEGV in
+// H5F__close_cb, HDF5 1.10.8) after it had reported the error. Every file riser writes is
+// closed by its owner, so the library's cleanup at exit is not needed; it must be switched
+// off before any other HDF5 call, hence at static initialisation.
+[[maybe_unused]] const herr_t NO_CLEANUP_AT_EXIT = H5dont_atexit();
+
+constexpr unsigned SWMR_READ_ATTEMPTS = 27;
+
 hid_t check(hid_t id, const std::string& what) {
-  if (id < 0) throw Error("HDF5: cannot " + what);
+  if (id < 0) throw Error("HDF5: cannot " + what + ": " + lastError());
   return id;
 }
 
 void checkStatus(herr_t status, const std::string& what) {
-  if (status < 0) throw Error("HDF5: cannot " + what);
+  if (status < 0) throw Error("HDF5: cannot " + what + ": " + lastError());
 }
 
 hsize_t product(const std::vector<hsize_t>& dims) {
   return std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
+}
+
+/// Creation properties of a fixed-size array: chunked with a Fletcher32 checksum, which HDF5
+/// verifies at every read, so a flipped bit in the values is an error instead of a wrong
+/// number (the metadata around them carries checksums of its own in the 1.10 format). One
+/// chunk holds up to 32 MiB; an empty array has nothing to check and stays contiguous.
+Handle checkedLayout(const std::vector<hsize_t>& dims, std::size_t element_size) {
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  if (dims.empty() || product(dims) == 0) return dcpl;
+  constexpr hsize_t CHUNK_BYTES = hsize_t{32} << 20;
+  const hsize_t row_bytes = product(std::vector<hsize_t>(dims.begin() + 1, dims.end())) * element_size;
+  std::vector<hsize_t> chunk = dims;
+  chunk[0] = std::clamp<hsize_t>(CHUNK_BYTES / std::max<hsize_t>(row_bytes, 1), 1, dims[0]);
+  H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data());
+  H5Pset_fletcher32(dcpl.id());
+  return dcpl;
 }
 
 void writeTyped(hid_t loc, const std::string& name, const void* data, hid_t type,
@@ -25,24 +51,20 @@ void writeTyped(hid_t loc, const std::string& name, const void* data, hid_t type
   if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.id(), 1);
-  Handle set(check(H5Dcreate2(loc, name.c_str(), type, space.id(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT),
+  const Handle dcpl = checkedLayout(dims, H5Tget_size(type));
+  Handle set(check(H5Dcreate2(loc, name.c_str(), type, space.id(), lcpl.id(), dcpl.id(), H5P_DEFAULT),
                    "create dataset '" + name + "'"));
   checkStatus(H5Dwrite(set.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write '" + name + "'");
   setAttribute(set.id(), "units", units);
 }
 
-/// The innermost message of HDF5's error stack (what went wrong, not where), or "".
-std::string lastHdf5Message() {
-  std::string message;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
-        auto* text = static_cast<std::string*>(out);
-        if (text->empty() && e->desc) *text = e->desc;
-        return 0;
-      },
-      &message);
-  return message;
+/// File access of a new file that only this process writes (a checkpoint, post.h5): the 1.10
+/// format, in which every piece of metadata (superblock, object headers, chunk indexes)
+/// carries a checksum that HDF5 checks when it reads it.
+Handle checkedAccess() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  return fapl;
 }
 
 /// File access of the single writer of a file that readers may watch: the latest format
@@ -64,6 +86,27 @@ Handle writerAccess(bool clear_stale_flags) {
 }
 
 }  // namespace
+
+std::string lastError() {
+  // The innermost message says what went wrong (not where); a failed read or write of the
+  // file carries the system's reason in it ("..., error message = 'No space left on device',
+  // ..."), which is what a user can act on.
+  std::string message;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        auto* text = static_cast<std::string*>(out);
+        if (text->empty() && e->desc) *text = e->desc;
+        return 0;
+      },
+      &message);
+  constexpr std::string_view SYSTEM = "error message = '";
+  if (const auto at = message.find(SYSTEM); at != std::string::npos) {
+    const auto from = at + SYSTEM.size();
+    return message.substr(from, message.find('\'', from) - from);
+  }
+  return message.empty() ? "unknown HDF5 error" : message;
+}
 
 Handle::Handle(hid_t id) : m_id(id) {}
 Handle::~Handle() {
@@ -95,6 +138,7 @@ Handle::~Handle() {
       break;
   }
 }
+void Handle::release() { m_id = -1; }
 Handle::Handle(Handle&& other) noexcept : m_id(other.m_id) { other.m_id = -1; }
 Handle& Handle::operator=(Handle&& other) noexcept {
   if (this != &other) {
@@ -116,13 +160,13 @@ File::File(const std::string& path, Mode mode) : m_path(path) {
   if (mode == Mode::Create || mode == Mode::CreateSwmr) {
     Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_link_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-    const Handle fapl = mode == Mode::CreateSwmr ? writerAccess(false) : Handle(H5Pcreate(H5P_FILE_ACCESS));
+    const Handle fapl = mode == Mode::CreateSwmr ? writerAccess(false) : checkedAccess();
     id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
   } else {
     const Handle fapl = mode == Mode::WriteSwmr ? writerAccess(true) : Handle(H5Pcreate(H5P_FILE_ACCESS));
     id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.id());
   }
-  if (id < 0) throw Error("HDF5: cannot open file '" + path + "': " + lastHdf5Message());
+  if (id < 0) throw Error("HDF5: cannot open file '" + path + "': " + lastError());
   m_handle = Handle(id);
 }
 
@@ -136,7 +180,7 @@ bool File::swmrCapable() const {
 
 void File::startSwmr() {
   if (H5Fstart_swmr_write(m_handle.id()) < 0) {
-    throw Error("HDF5: cannot start SWMR writing of '" + m_path + "': " + lastHdf5Message());
+    throw Error("HDF5: cannot start SWMR writing of '" + m_path + "': " + lastError());
   }
 }
 
@@ -145,11 +189,29 @@ Handle openForReading(const std::string& path) {
   // No lock: a reader must never stand in the writer's way (the writer takes none either).
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
   H5Pset_file_locking(fapl.id(), false, true);
+  // An SWMR reader retries a piece of metadata whose checksum fails, in case it caught the
+  // writer halfway through writing it, sleeping 1, 2, 4, ... ns in between. HDF5's 100 tries
+  // would sleep for 2^100 ns on a damaged file (riser hung on a flipped bit); 27 tries retry
+  // for 0.13 s, far longer than one metadata write takes, and then report the damage.
+  H5Pset_metadata_read_attempts(fapl.id(), SWMR_READ_ATTEMPTS);
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.id());
-  if (id < 0) throw Error("HDF5: cannot open '" + path + "' for reading: " + lastHdf5Message());
+  if (id < 0) throw Error("HDF5: cannot open '" + path + "' for reading: " + lastError());
   return Handle(id);
 }
-void File::close() { m_handle = Handle(); }
+void File::close() {
+  if (!m_handle.valid()) return;
+  // Closing writes what HDF5 still holds; a failure here (disk full) must not pass unseen.
+  // A file that failed to close stays open inside HDF5, so the handle is let go either way.
+  const herr_t status = H5Fclose(m_handle.id());
+  m_handle.release();
+  checkStatus(status, "close '" + m_path + "'");
+}
+
+std::uint64_t File::allocatedEnd() const {
+  haddr_t eoa = 0;
+  checkStatus(H5Fget_eoa(m_handle.id(), &eoa), "inspect '" + m_path + "'");
+  return eoa;
+}
 
 Handle group(hid_t loc, const std::string& path) {
   if (path.empty() || path == ".") return Handle(H5Oopen(loc, ".", H5P_DEFAULT));
@@ -306,15 +368,16 @@ Array readFrames(hid_t loc, const std::string& path, hsize_t first, hsize_t coun
 
 Appendable::Appendable(hid_t loc, const std::string& name, const std::vector<hsize_t>& frame_dims,
                        std::string_view units)
-    : m_frame_dims(frame_dims), m_frame_size(product(frame_dims)) {
+    : m_name(name), m_frame_dims(frame_dims), m_frame_size(product(frame_dims)) {
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{1};
   for (hsize_t d : frame_dims) {
     dims.push_back(d);
     max_dims.push_back(d);
     chunk.push_back(d);
   }
-  // Time series (scalar frames) are chunked by 1024 samples, fields frame by frame.
-  if (frame_dims.empty()) chunk[0] = 1024;
+  // Scalar frames (time series) and short rows (positions x, y) are chunked by about 1024
+  // values; fields frame by frame, each frame one chunk (frameOffset).
+  if (frame_dims.size() < 2) chunk[0] = std::max<hsize_t>(1, 1024 / m_frame_size);
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
                      "create dataspace"));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
@@ -329,6 +392,7 @@ Appendable::Appendable(hid_t loc, const std::string& name, const std::vector<hsi
 
 Appendable Appendable::open(hid_t loc, const std::string& name) {
   Appendable a;
+  a.m_name = name;
   a.m_dataset = Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset '" + name + "'"));
   Handle space(H5Dget_space(a.m_dataset.id()));
   std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space.id())));
@@ -349,13 +413,13 @@ void Appendable::append(std::span<const double> frames) {
     start.push_back(0);
     count.push_back(d);
   }
-  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "extend dataset");
+  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "extend '" + m_name + "'");
   Handle space(H5Dget_space(m_dataset.id()));
   H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Handle memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
   checkStatus(
       H5Dwrite(m_dataset.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, frames.data()),
-      "append frame");
+      "append to '" + m_name + "'");
   m_frames += n;
 }
 
@@ -368,7 +432,7 @@ std::uint64_t Appendable::frameOffset(hsize_t k) const {
   haddr_t address = HADDR_UNDEF;
   hsize_t bytes = 0;
   checkStatus(H5Dget_chunk_info_by_coord(m_dataset.id(), offset.data(), &filter_mask, &address, &bytes),
-              "locate frame");
+              "locate a frame of '" + m_name + "'");
   // Unflushed frames have no address yet; a chunk of another size is not one frame. The
   // address counts from the superblock, which is at byte 0 (our files have no user block).
   if (address == HADDR_UNDEF || bytes != m_frame_size * sizeof(double) || filter_mask != 0) {
@@ -381,7 +445,7 @@ void Appendable::truncate(hsize_t frames) {
   if (frames >= m_frames) return;
   std::vector<hsize_t> dims{frames};
   for (hsize_t d : m_frame_dims) dims.push_back(d);
-  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "truncate dataset");
+  checkStatus(H5Dset_extent(m_dataset.id(), dims.data()), "truncate '" + m_name + "'");
   m_frames = frames;
 }
 

@@ -25,6 +25,10 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// What HDF5 said about its last failure: the system's reason when a read or write of the
+/// file failed ("No space left on device"), else HDF5's innermost message.
+std::string lastError();
+
 /// Owns one hid_t and closes it with the right H5*close.
 class Handle {
  public:
@@ -37,13 +41,17 @@ class Handle {
   Handle& operator=(const Handle&) = delete;
   hid_t id() const { return m_id; }
   bool valid() const { return m_id >= 0; }
+  /// Forgets the id without closing it (it was closed, or failed to close, already).
+  void release();
 
  private:
   hid_t m_id = -1;
 };
 
 enum class Mode {
-  Create,     ///< a new file (truncates an existing one)
+  /// A new file (truncates an existing one) in the 1.10 format, whose metadata carries
+  /// checksums; its fixed-size arrays carry Fletcher32 checksums (writeArray).
+  Create,
   Read,       ///< read-only, as an SWMR reader: also a file that another process is writing
   ReadWrite,  ///< an existing file
   /// A new file in the latest format (SWMR needs it), ready for startSwmr(). No file lock:
@@ -68,7 +76,10 @@ class File {
   /// Switches a file opened with CreateSwmr or WriteSwmr to SWMR writing: readers may open
   /// it from now on; no object or attribute may be created or deleted until it is closed.
   void startSwmr();
+  /// Closes the file; throws h5::Error if HDF5 could not write what it still held.
   void close();
+  /// End of the space HDF5 has allocated in the file, bytes (where the next new data goes).
+  std::uint64_t allocatedEnd() const;
   const std::string& path() const { return m_path; }
 
  private:
@@ -92,7 +103,9 @@ std::string stringAttribute(hid_t loc, const std::string& path, const std::strin
 double numberAttribute(hid_t loc, const std::string& path, const std::string& name);
 bool hasAttribute(hid_t loc, const std::string& path, const std::string& name);
 
-/// Writes a fixed-size array of doubles with dimensions `dims` and a `units` attribute.
+/// Writes a fixed-size array of doubles with dimensions `dims` and a `units` attribute. Its
+/// values carry a Fletcher32 checksum, which every read verifies (a damaged value is an
+/// h5::Error, never a wrong number).
 void writeArray(hid_t loc, const std::string& name, std::span<const double> data,
                 const std::vector<hsize_t>& dims, std::string_view units);
 void writeArray(hid_t loc, const std::string& name, std::span<const std::int64_t> data,
@@ -138,12 +151,13 @@ class Appendable {
   hsize_t frames() const { return m_frames; }
   bool valid() const { return m_dataset.valid(); }
   /// Byte offset in the file of frame k, whose values (little-endian doubles, row-major) are
-  /// stored contiguously there: each frame of a dataset of array frames is one unfiltered
+  /// stored contiguously there: each frame of a dataset of 2-D frames is one unfiltered
   /// chunk, which HDF5 never moves. Valid once the frame has been flushed; lets a reader
   /// that cannot use HDF5 (ParaView's XDMF reader on a file in SWMR mode) read the frame.
   std::uint64_t frameOffset(hsize_t k) const;
 
  private:
+  std::string m_name;  // for messages
   Handle m_dataset;
   std::vector<hsize_t> m_frame_dims;
   hsize_t m_frame_size = 1;

@@ -1,14 +1,19 @@
 #include "core/RunOutput.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <stdexcept>
+
+#include "core/FileErrors.hpp"
 
 namespace riser::core {
 namespace fs = std::filesystem;
@@ -20,6 +25,12 @@ constexpr const char* FINAL = "run.h5";
 /// so the groups are made ahead, but not all of them: a long run with frequent snapshots would
 /// spend minutes and tens of MB on thousands of empty groups (10 000 took 95 s in h5py).
 constexpr std::size_t SNAPSHOT_BATCH = 32;
+/// Room kept free in run.h5.partial beyond every sample for finish() to record the status
+/// of a run that could write no more: a few attributes, far less than this.
+constexpr std::uint64_t FINISH_ROOM = 64 * 1024;
+/// Point numbers 0, 1, ... of the largest parcel snapshot so far: the connectivity of the
+/// snapshots' point sets in run.xmf, which ParaView's Xdmf3 reader needs.
+constexpr const char* POINT_INDEX = "parcels/point_index";
 
 std::string isoNow() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -46,14 +57,35 @@ std::string toString(RunStatus status) {
 
 void writeFileAtomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  std::error_code renamed;
+  if (out) fs::rename(tmp, path, renamed);
+  if (!out || renamed) {
+    // Keep what `path` held, and leave no partial temporary beside it (a full disk has no
+    // room for litter).
+    const int error = errno;
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw WriteError(fmt::format("cannot write {}: {}", path.string(),
+                                 renamed ? renamed.message() : std::strerror(error)));
   }
-  fs::rename(tmp, path);
+}
+
+void prepareOutputDirectory(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error)
+    throw BadFile(fmt::format("cannot create the output directory {}: {}", dir.string(), error.message()));
+  const fs::path probe = dir / fmt::format(".riser-write-check.{}", ::getpid());
+  const int fd = ::open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw BadFile(
+        fmt::format("cannot write in the output directory {}: {}", dir.string(), std::strerror(errno)));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 RunOutput::RunOutput(const fs::path& dir, const Grid& grid, bool overwrite) : m_dir(dir), m_grid(grid) {
@@ -65,9 +97,10 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, bool overwrite) : m_
   }
   fs::remove(m_dir / FINAL);
   m_file = std::make_unique<h5::File>((m_dir / PARTIAL).string(), h5::Mode::CreateSwmr);
+  startReserving();
   const hid_t root = m_file->id();
   h5::setAttribute(root, "format", std::string_view("riser-dsmc run"));
-  h5::setAttribute(root, "format_version", std::int64_t{1});
+  h5::setAttribute(root, "format_version", RUN_FORMAT_VERSION);
   h5::setAttribute(root, "code_version", std::string_view(RISER_VERSION));
   h5::setAttribute(root, "status", std::string_view("running"));
   h5::setAttribute(root, "status_message", std::string_view(""));
@@ -81,8 +114,9 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
     : m_dir(dir), m_grid(grid) {
   m_lock = std::make_unique<RunLock>(m_dir);
   if (fs::exists(m_dir / FINAL)) fs::rename(m_dir / FINAL, m_dir / PARTIAL);
-  if (!fs::exists(m_dir / PARTIAL)) throw std::runtime_error(m_dir.string() + " holds no run.h5 to continue");
+  if (!fs::exists(m_dir / PARTIAL)) throw BadFile(m_dir.string() + " holds no run.h5 to continue");
   m_file = std::make_unique<h5::File>((m_dir / PARTIAL).string(), h5::Mode::WriteSwmr);
+  startReserving();
   const hid_t root = m_file->id();
   h5::setAttribute(root, "status", std::string_view("running"));
   h5::setAttribute(root, "status_message", std::string_view("restarted from a checkpoint"));
@@ -90,7 +124,7 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
     for (const auto& name : h5::members(root, group)) {
       auto set = h5::Appendable::open(root, group + "/" + name);
       if (set.frames() < frames)
-        throw std::runtime_error(group + "/" + name + " is shorter than the checkpoint");
+        throw BadFile(h5Path().string() + ": " + group + "/" + name + " is shorter than the checkpoint");
       set.truncate(frames);
       list.emplace_back(name, std::move(set));
     }
@@ -109,6 +143,11 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
   if (h5::exists(root, "parcels/time")) {
     m_parcel_times = h5::Appendable::open(root, "parcels/time");
     m_parcel_times.truncate(at.parcels);
+    if (at.parcels > 0) m_snapshot_times = h5::readFrames(root, "parcels/time", 0, at.parcels).data;
+    for (hsize_t k = 0; k < at.parcels; ++k) {
+      const std::string xy = fmt::format("parcels/frame_{}/xy", k);  // absent in runs written before it
+      m_snapshot_points.push_back(h5::exists(root, xy) ? h5::Appendable::open(root, xy).frames() : 0);
+    }
     // Snapshots after the checkpoint, and those planned but not reached, go: the run
     // plans the ones still to come again.
     for (const auto& name : h5::members(root, "parcels")) {
@@ -138,7 +177,43 @@ RunOutput::~RunOutput() {
   }
 }
 
-fs::path RunOutput::h5Path() const { return m_dir / (m_finished ? FINAL : PARTIAL); }
+fs::path RunOutput::h5Path() const { return m_dir / (m_renamed ? FINAL : PARTIAL); }
+
+void RunOutput::startReserving() {
+  m_reserve = std::make_unique<SpaceReserve>(m_dir / PARTIAL);
+  m_flushed_end = m_file->allocatedEnd();
+  m_reserve->ensure(m_flushed_end, FINISH_ROOM);  // a disk already full stops the run before it starts
+}
+
+void RunOutput::room(std::uint64_t bytes) {
+  // Beyond the data, a flush adds metadata (chunk indexes grow by blocks that double in
+  // size now and then): twice the most one flush has added so far, and room for finish().
+  const std::uint64_t margin = FINISH_ROOM + 2 * m_overhead;
+  m_reserve->ensure(m_file->allocatedEnd() + m_unflushed, bytes + margin);
+  m_unflushed += bytes;
+}
+
+void RunOutput::flushFile() {
+  m_file->flush();
+  const std::uint64_t end = m_file->allocatedEnd();
+  const std::uint64_t growth = end > m_flushed_end ? end - m_flushed_end : 0;
+  m_overhead = std::max(m_overhead, growth > m_unflushed ? growth - m_unflushed : 0);
+  m_flushed_end = end;
+  m_unflushed = 0;
+}
+
+template <class Write>
+void RunOutput::guarded(Write&& write) {
+  if (m_damaged) throw WriteError("cannot write " + (m_dir / PARTIAL).string() + ": an earlier write failed");
+  try {
+    write();
+  } catch (const h5::Error& e) {
+    // A write HDF5 could not complete leaves the file in a state it may not reopen: it is
+    // left as it is, never renamed to run.h5 (finish()).
+    m_damaged = true;
+    throw WriteError("cannot write " + (m_dir / PARTIAL).string() + ": " + e.what());
+  }
+}
 std::size_t RunOutput::fieldFrames() const { return m_frame_times.size(); }
 
 void RunOutput::writeGrid() {
@@ -216,10 +291,13 @@ void RunOutput::planParcelSnapshots(const std::vector<double>& times,
                                     const std::vector<ColumnSpec>& columns) {
   requireDeclaring("parcel snapshots");
   if (!m_parcel_columns.empty()) throw std::logic_error("parcel snapshots planned twice");
+  m_parcel_columns = columns;  // also for a continued run with none to come: run.xmf lists the earlier ones
   if (times.empty()) return;
   if (!m_parcel_times.valid()) m_parcel_times = h5::Appendable(m_file->id(), "parcels/time", {}, "s");
+  if (snapshotsHavePositions() && !h5::exists(m_file->id(), POINT_INDEX)) {
+    h5::Appendable(m_file->id(), POINT_INDEX, {}, "1");
+  }
   m_planned_times = times;
-  m_parcel_columns = columns;
   createSnapshotGroups();
 }
 
@@ -230,6 +308,7 @@ void RunOutput::createSnapshotGroups() {
     auto g = h5::group(root, fmt::format("parcels/frame_{}", m_snapshot_groups));
     h5::setAttribute(g.id(), "time", m_planned_times[m_snapshot_groups - m_plan_first]);
     for (const auto& c : m_parcel_columns) h5::Appendable(g.id(), c.name, {}, c.units);
+    if (snapshotsHavePositions()) h5::Appendable(g.id(), "xy", {2}, "m");
   }
 }
 
@@ -248,8 +327,13 @@ void RunOutput::reopenAsPlainWriter() {
 }
 
 void RunOutput::appendSeries(double time, const std::map<std::string, double>& values) {
-  seal();
+  guarded([&] { seal(); });
   if (values.size() != m_series.size() - 1) throw std::logic_error("appendSeries: wrong number of series");
+  room(m_series.size() * sizeof(double));
+  guarded([&] { writeSeries(time, values); });
+}
+
+void RunOutput::writeSeries(double time, const std::map<std::string, double>& values) {
   for (auto& [name, set] : m_series) {
     if (name == "time") {
       set.append(time);
@@ -262,8 +346,13 @@ void RunOutput::appendSeries(double time, const std::map<std::string, double>& v
 }
 
 void RunOutput::appendFields(double time, const std::map<std::string, std::span<const double>>& fields) {
-  seal();
+  guarded([&] { seal(); });
   if (fields.size() != m_fields.size() - 1) throw std::logic_error("appendFields: wrong number of fields");
+  room(sizeof(double) * (1 + (m_fields.size() - 1) * m_grid.cells()));
+  guarded([&] { writeFields(time, fields); });
+}
+
+void RunOutput::writeFields(double time, const std::map<std::string, std::span<const double>>& fields) {
   for (auto& [name, set] : m_fields) {
     if (name == "time") {
       set.append(time);
@@ -305,26 +394,69 @@ void RunOutput::makeRoomForSnapshot() {
 }
 
 void RunOutput::appendParcels(double time, const std::vector<ParcelColumn>& columns) {
-  seal();
+  guarded([&] { seal(); });
   requirePlanned(time, columns);
-  makeRoomForSnapshot();
-  const std::string group = fmt::format("parcels/frame_{}", m_parcel_frames);
-  for (const auto& c : columns) h5::Appendable::open(m_file->id(), group + "/" + c.name).append(c.values);
-  // A reader takes /parcels/time as the list of complete snapshots, so the columns reach
-  // the disk before the time that announces them.
-  m_file->flush();
-  m_parcel_times.append(time);
+  const ParcelColumn* x = column(columns, "x");
+  const ParcelColumn* y = column(columns, "y");
+  const bool drawn = x && y;                                                        // positions for run.xmf
+  std::uint64_t bytes = sizeof(double) + (drawn ? 3 * x->values.size_bytes() : 0);  // time, xy, point numbers
+  for (const auto& c : columns) bytes += c.values.size_bytes();
+  room(bytes);
+  guarded([&] {
+    makeRoomForSnapshot();
+    const std::string group = fmt::format("parcels/frame_{}", m_parcel_frames);
+    for (const auto& c : columns) h5::Appendable::open(m_file->id(), group + "/" + c.name).append(c.values);
+    if (drawn) writePoints(group, x->values, y->values);
+    // A reader takes /parcels/time as the list of complete snapshots, so the columns reach
+    // the disk before the time that announces them.
+    flushFile();
+    m_parcel_times.append(time);
+  });
   ++m_parcel_frames;
+  m_snapshot_times.push_back(time);
+  m_snapshot_points.push_back(drawn ? x->values.size() : 0);
+}
+
+const ParcelColumn* RunOutput::column(const std::vector<ParcelColumn>& columns, const std::string& name) {
+  const auto it =
+      std::find_if(columns.begin(), columns.end(), [&](const ParcelColumn& c) { return c.name == name; });
+  return it == columns.end() ? nullptr : &*it;
+}
+
+bool RunOutput::snapshotsHavePositions() const {
+  auto has = [&](const char* name) {
+    return std::any_of(m_parcel_columns.begin(), m_parcel_columns.end(),
+                       [&](const ColumnSpec& c) { return c.name == name; });
+  };
+  return has("x") && has("y");
+}
+
+void RunOutput::writePoints(const std::string& group, std::span<const double> x, std::span<const double> y) {
+  // ParaView 5.11's Xdmf3 reader crashes on positions given as separate x and y (XDMF's X_Y
+  // geometry), so they are stored once more as rows (x, y), and point numbers 0..n-1 name
+  // each point as one vertex.
+  std::vector<double> xy(2 * x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    xy[2 * k] = x[k];
+    xy[2 * k + 1] = y[k];
+  }
+  h5::Appendable::open(m_file->id(), group + "/xy").append(xy);
+  h5::Appendable index = h5::Appendable::open(m_file->id(), POINT_INDEX);
+  std::vector<double> more;
+  for (std::size_t k = index.frames(); k < x.size(); ++k) more.push_back(static_cast<double>(k));
+  index.append(more);
 }
 
 void RunOutput::flush() {
-  seal();
-  m_file->flush();
+  guarded([&] {
+    seal();
+    flushFile();
+  });
   // The sidecar lists every frame, so rewriting it is O(frames): at most every 30 s of
   // wall time while running (ParaView users re-open it), and always at finish().
   const auto now = std::chrono::steady_clock::now();
   if (m_frame_times.size() != m_xdmf_frames && now - m_xdmf_written > std::chrono::seconds(30)) {
-    if (m_swmr) locateFrames();
+    locateFrames();
     writeXdmf(PARTIAL);
     m_xdmf_written = now;
     m_xdmf_frames = m_frame_times.size();
@@ -350,6 +482,33 @@ void RunOutput::dropUnreachedSnapshots() {
 
 void RunOutput::finish(RunStatus status, const std::string& message) {
   if (m_finished) return;
+  m_finished = true;
+  if (m_damaged) {
+    // Nothing more goes into a file whose write failed, and it keeps its temporary name:
+    // a run.h5 is always a file HDF5 reads. The last checkpoint is unaffected.
+    m_file.reset();
+    m_reserve.reset();
+    m_lock.reset();
+    return;
+  }
+  guarded([&] { recordStatus(status, message); });
+  m_reserve.reset();  // gives back the room reserved beyond the end
+  fs::rename(m_dir / PARTIAL, m_dir / FINAL);
+  m_renamed = true;
+  try {
+    writeXdmf(FINAL);
+  } catch (const WriteError&) {
+    // A sidecar still naming run.h5.partial would point ParaView at a file that is gone.
+    std::error_code ignored;
+    fs::remove(m_dir / "run.xmf", ignored);
+    m_lock.reset();
+    throw;
+  }
+  m_lock.reset();
+}
+
+void RunOutput::recordStatus(RunStatus status, const std::string& message) {
+  locateFrames();  // for run.xmf, while the datasets are open; chunks stay where they are
   // SWMR allows no attribute change or deletion: take the file back as a plain writer.
   if (m_swmr) reopenAsPlainWriter();
   m_series.clear();
@@ -360,54 +519,86 @@ void RunOutput::finish(RunStatus status, const std::string& message) {
   dropUnreachedSnapshots();
   m_file->close();
   m_file.reset();
-  fs::rename(m_dir / PARTIAL, m_dir / FINAL);
-  m_finished = true;
-  writeXdmf(FINAL);
-  m_lock.reset();
 }
 
 void RunOutput::writeXdmf(const std::string& h5_name) const {
-  // A temporal collection of uniform grids, one per frame. XDMF orders axes (y, x) and
-  // counts nodes, which are cells + 1 in each direction.
+  std::string xml = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n" + fieldsXdmf(h5_name);
+  if (!m_swmr) xml += parcelsXdmf(h5_name);
+  xml += " </Domain>\n</Xdmf>\n";
+  writeFileAtomically(m_dir / "run.xmf", xml);
+}
+
+std::string RunOutput::fieldsXdmf(const std::string& h5_name) const {
+  // A temporal collection of uniform grids, one per frame. XDMF orders axes (z, y, x) and
+  // counts nodes, which are cells + 1 in each direction. A 3-D mesh one node thick puts the
+  // cells in ParaView's x-y plane (x lateral, y up), where the parcels are; a 2-D mesh would
+  // be read as the y-z plane.
   const int nx = m_grid.nx, ny = m_grid.ny;
-  const bool raw = m_swmr;
-  std::string xml = fmt::format(
-      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-      "  <Grid Name=\"fields\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  std::string xml = "  <Grid Name=\"fields\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < m_frame_times.size(); ++k) {
     xml += fmt::format(
         "   <Grid Name=\"frame_{0}\" GridType=\"Uniform\">\n    <Time Value=\"{1}\"/>\n"
-        "    <Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"{2} {3}\"/>\n"
-        "    <Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-        "     <DataItem Format=\"XML\" Dimensions=\"2\">0 0</DataItem>\n"
-        "     <DataItem Format=\"XML\" Dimensions=\"2\">{4} {5}</DataItem>\n    </Geometry>\n",
+        "    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"1 {2} {3}\"/>\n"
+        "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+        "     <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"3\">0 0 "
+        "0</DataItem>\n"
+        "     <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"3\">1 {4} "
+        "{5}</DataItem>\n"
+        "    </Geometry>\n",
         k, m_frame_times[k], ny + 1, nx + 1, m_grid.dy, m_grid.dx);
     for (std::size_t f = 0; f < m_field_names.size(); ++f) {
-      xml += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n",
-                         m_field_names[f]);
-      if (raw) {
-        // Frame k of the field is one chunk of ny x nx doubles at a fixed place in the file.
-        xml += fmt::format(
-            "     <DataItem Format=\"Binary\" NumberType=\"Float\" Precision=\"8\" Endian=\"Little\" "
-            "Seek=\"{}\" "
-            "Dimensions=\"{} {}\">{}</DataItem>\n",
-            m_frame_offsets[k][f], ny, nx, h5_name);
-      } else {
-        // The hyperslab [k, 0, 0] + [1, ny, nx] of the field's dataset.
-        xml += fmt::format(
-            "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"{1} {2}\" Type=\"HyperSlab\">\n"
-            "      <DataItem Dimensions=\"3 3\" Format=\"XML\">{0} 0 0 1 1 1 1 {1} {2}</DataItem>\n"
-            "      <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"{3} {1} "
-            "{2}\">{4}:/fields/{5}</DataItem>\n"
-            "     </DataItem>\n",
-            k, ny, nx, m_frame_times.size(), h5_name, m_field_names[f]);
-      }
-      xml += "    </Attribute>\n";
+      // Frame k of the field is one chunk of ny x nx doubles at a fixed place in the file.
+      // Named as raw bytes there, not as an HDF5 hyperslab: ParaView's HDF5 refuses a file in
+      // SWMR mode, and its Xdmf3 reader drops attributes given as hyperslabs (5.11: "Skipping
+      // unrecognized array type").
+      xml += fmt::format(
+          "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+          "     <DataItem Format=\"Binary\" NumberType=\"Float\" Precision=\"8\" Endian=\"Little\" "
+          "Seek=\"{}\" "
+          "Dimensions=\"{} {}\">{}</DataItem>\n    </Attribute>\n",
+          m_field_names[f], m_frame_offsets[k][f], ny, nx, h5_name);
     }
     xml += "   </Grid>\n";
   }
-  xml += "  </Grid>\n </Domain>\n</Xdmf>\n";
-  writeFileAtomically(m_dir / "run.xmf", xml);
+  return xml + "  </Grid>\n";
+}
+
+std::string RunOutput::parcelsXdmf(const std::string& h5_name) const {
+  // One point set per snapshot, each parcel a vertex at (x, y, 0), every other per-parcel
+  // column a point attribute. Parcel columns are chunked by 1024 values, so they cannot be
+  // named as raw bytes as the fields are while the file is in SWMR mode: the snapshots
+  // appear when the run ends. Empty snapshots are left out (nothing to draw).
+  if (m_parcel_columns.empty() || m_snapshot_times.empty()) return "";
+  auto item = [&](std::uint64_t n, const std::string& dims, const std::string& path) {
+    return fmt::format(
+        "     <DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" "
+        "Dimensions=\"{}\">{}:/{}</DataItem>\n",
+        dims.empty() ? std::to_string(n) : dims, h5_name, path);
+  };
+  const std::uint64_t largest = *std::max_element(m_snapshot_points.begin(), m_snapshot_points.end());
+  std::string xml = "  <Grid Name=\"parcels\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < m_snapshot_times.size(); ++k) {
+    const std::uint64_t n = m_snapshot_points[k];
+    if (n == 0) continue;
+    const std::string frame = fmt::format("parcels/frame_{}/", k);
+    xml += fmt::format(
+        "   <Grid Name=\"snapshot_{0}\" GridType=\"Uniform\">\n    <Time Value=\"{1}\"/>\n"
+        "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{2}\" NodesPerElement=\"1\">\n"
+        "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"{2}\" Type=\"HyperSlab\">\n"
+        "      <DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 {2}</DataItem>\n"
+        " {3}     </DataItem>\n    </Topology>\n"
+        "    <Geometry GeometryType=\"XY\">\n{4}    </Geometry>\n",
+        k, m_snapshot_times[k], n, item(largest, "", POINT_INDEX),
+        item(n, fmt::format("{} 2", n), frame + "xy"));
+    for (const auto& c : m_parcel_columns) {
+      if (!c.per_parcel || c.name == "x" || c.name == "y") continue;
+      xml += fmt::format(
+          "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n{}    </Attribute>\n",
+          c.name, item(n, "", frame + c.name));
+    }
+    xml += "   </Grid>\n";
+  }
+  return xml + "  </Grid>\n";
 }
 
 }  // namespace riser::core

@@ -27,16 +27,31 @@
 #include "core/Grid.hpp"
 #include "core/Hdf5.hpp"
 #include "core/RunLock.hpp"
+#include "core/SpaceReserve.hpp"
 
 namespace riser::core {
 
+/// `format_version` of the run.h5 this code writes (docs/output-format.md); readers refuse a
+/// newer one, whose layout they cannot know.
+inline constexpr std::int64_t RUN_FORMAT_VERSION = 1;
+
 /// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
+/// On failure (disk full) `path` keeps what it held, no temporary is left, and
+/// core::WriteError names the file.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+/// Creates `dir` (and its parents) if needed and checks that a file can be made in it, so
+/// that a run or sweep that could not save its results is refused before it computes
+/// anything. Throws core::BadFile naming the directory and the system's reason.
+void prepareOutputDirectory(const std::filesystem::path& dir);
 
 /// Name and units of one column of a parcel snapshot.
 struct ColumnSpec {
   std::string name;
   std::string units;
+  /// One value per parcel (shown on the parcels in run.xmf); false for a column of another
+  /// length, such as a size distribution. The parcels' positions are the columns x and y.
+  bool per_parcel = true;
 };
 
 /// One named column of a parcel snapshot, with its values.
@@ -89,7 +104,10 @@ class RunOutput {
   /// new object while readers may watch. finish() deletes those the run did not reach.
   void planParcelSnapshots(const std::vector<double>& times, const std::vector<ColumnSpec>& columns);
 
-  // Samples: the first one ends the declarations.
+  // Samples: the first one ends the declarations. Each one first reserves the room it needs
+  // in the file (core/SpaceReserve.hpp): on a full disk or at the file-size limit it throws
+  // core::WriteError, naming the file, before writing anything, and the file stays complete
+  // as of the last flush, with room left for finish() to record that the run failed.
 
   /// Appends one sample of every declared series; a missing or unknown name throws.
   void appendSeries(double time, const std::map<std::string, double>& values);
@@ -102,7 +120,8 @@ class RunOutput {
   /// Rewrites run.xmf with the frames written so far, at most every 30 s.
   void flush();
   /// Records the final status, closes and renames run.h5.partial to run.h5, releases the
-  /// lock. Idempotent.
+  /// lock. Idempotent. After a write that failed (core::WriteError from a sample or flush)
+  /// it only releases the lock: run.h5.partial stays as it is, and no run.h5 appears.
   void finish(RunStatus status, const std::string& message);
 
   const std::filesystem::path& directory() const { return m_dir; }
@@ -110,6 +129,9 @@ class RunOutput {
   std::size_t fieldFrames() const;
   /// Samples written so far (what a checkpoint records).
   ResumePoint written() const;
+  /// True once a write failed inside HDF5 (not merely refused for want of room): the file is
+  /// then left as it is and never renamed to run.h5.
+  bool damaged() const { return m_damaged; }
   /// True for an output reopened to continue a run (its datasets are already declared).
   bool resumed() const { return m_resumed; }
   /// True once the file is in SWMR mode (after the first sample). A run continued from a
@@ -118,6 +140,19 @@ class RunOutput {
 
  private:
   void writeGrid();
+  /// Starts reserving room in the file just opened (and checks there is room to finish).
+  void startReserving();
+  /// Reserves room for `bytes` of samples more, and the metadata margin beyond them.
+  void room(std::uint64_t bytes);
+  /// Flushes HDF5 and learns how much metadata the flush added beyond the samples.
+  void flushFile();
+  /// Runs `write`; an h5::Error in it marks the file damaged and becomes core::WriteError.
+  template <class Write>
+  void guarded(Write&& write);
+  void writeSeries(double time, const std::map<std::string, double>& values);
+  void writeFields(double time, const std::map<std::string, std::span<const double>>& fields);
+  /// The status attributes, the unreached snapshots dropped, the file closed.
+  void recordStatus(RunStatus status, const std::string& message);
   void requireDeclaring(const std::string& what) const;
   /// Ends the declarations: the file switches to SWMR mode if its format allows.
   void seal();
@@ -130,22 +165,38 @@ class RunOutput {
   /// Leaves SWMR mode: closes the file and reopens it as a plain writer, datasets included.
   void reopenAsPlainWriter();
   void dropUnreachedSnapshots();
-  /// File offsets of the field frames not located yet (for run.xmf while running).
+  /// File offsets of the field frames not located yet (for run.xmf).
   void locateFrames();
-  /// run.xmf for the frames written. While the file is in SWMR mode ParaView's HDF5 would
-  /// refuse to open it, so the fields are referenced as raw binary at their file offsets
-  /// (frameOffset); otherwise as HDF5 datasets of `h5_name`.
+  /// run.xmf for the frames written: the fields as raw bytes of `h5_name` at their chunks'
+  /// offsets (frameOffset); when the file is out of SWMR mode, the parcel snapshots too, as
+  /// HDF5 datasets.
   void writeXdmf(const std::string& h5_name) const;
+  /// Column `name` of a snapshot, or nullptr.
+  static const ParcelColumn* column(const std::vector<ParcelColumn>& columns, const std::string& name);
+  /// True if the planned snapshots have columns x and y: their parcels are drawn in run.xmf.
+  bool snapshotsHavePositions() const;
+  /// A snapshot's positions as rows (x, y) and the point numbers they need, for run.xmf.
+  void writePoints(const std::string& group, std::span<const double> x, std::span<const double> y);
+  /// The temporal collection of field frames of run.xmf.
+  std::string fieldsXdmf(const std::string& h5_name) const;
+  /// The temporal collection of parcel snapshots of run.xmf (points with their columns).
+  std::string parcelsXdmf(const std::string& h5_name) const;
 
   std::filesystem::path m_dir;
   Grid m_grid;
   std::unique_ptr<RunLock> m_lock;
   std::unique_ptr<h5::File> m_file;
+  std::unique_ptr<SpaceReserve> m_reserve;
+  std::uint64_t m_unflushed = 0;    // bytes of samples written since the last flush
+  std::uint64_t m_flushed_end = 0;  // end of the file's allocated space at the last flush
+  std::uint64_t m_overhead = 0;     // the most metadata one flush has added, bytes
   std::vector<std::pair<std::string, h5::Appendable>> m_series;  // "time" first
   std::vector<std::pair<std::string, h5::Appendable>> m_fields;  // "time" first, then fields
   std::vector<std::string> m_field_names;
   std::vector<double> m_frame_times;  // kept for the XDMF sidecar after the file is closed
-  std::vector<std::vector<std::uint64_t>> m_frame_offsets;  // [frame][field], while in SWMR mode
+  std::vector<double> m_snapshot_times;          // of the parcel snapshots written, for the sidecar
+  std::vector<std::uint64_t> m_snapshot_points;  // parcels drawn in run.xmf (0: none, or no xy)
+  std::vector<std::vector<std::uint64_t>> m_frame_offsets;  // [frame][field], for run.xmf
   std::chrono::steady_clock::time_point m_xdmf_written{};
   std::size_t m_xdmf_frames = 0;
   h5::Appendable m_parcel_times;
@@ -157,6 +208,8 @@ class RunOutput {
   bool m_sealed = false;
   bool m_swmr = false;
   bool m_finished = false;
+  bool m_renamed = false;  // run.h5.partial became run.h5
+  bool m_damaged = false;  // a write failed inside HDF5: the file is left as it is
   bool m_resumed = false;
 };
 

@@ -9,8 +9,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "core/Config.hpp"
+#include "core/FileErrors.hpp"
 #include "core/RunLock.hpp"
+#include "core/RunOutput.hpp"
 
 namespace riser::postproc {
 namespace h5 = core::h5;
@@ -120,8 +124,9 @@ std::string RunFile::locate(const std::string& run_dir) {
   throw std::runtime_error("no run.h5 or run.h5.partial in '" + run_dir + "'");
 }
 
-RunFile::RunFile(const std::string& path) : m_path(path), m_file(h5::openForReading(path)) {
+RunFile::RunFile(const std::string& path) try : m_path(path), m_file(h5::openForReading(path)) {
   const hid_t f = m_file.id();
+  checkFormat();
   if (h5::hasAttribute(f, ".", "status")) m_status = textAttribute(f, ".", "status");
   if (h5::hasAttribute(f, ".", "status_message")) m_status_message = textAttribute(f, ".", "status_message");
   m_incomplete = path.ends_with(".partial") || m_status != "completed";
@@ -134,6 +139,37 @@ RunFile::RunFile(const std::string& path) : m_path(path), m_file(h5::openForRead
   scanSeries();
   scanFields();
   scanParcels();
+} catch (const h5::Error& e) {
+  // HDF5 checks the superblock, the end of the file (a truncated file says "truncated file:
+  // eof = ..., stored_eof = ...") and, in the 1.10 format riser writes, a checksum on every
+  // piece of metadata it reads.
+  throw core::BadFile(path + " cannot be read (truncated, damaged or not a run file): " + e.what());
+}
+
+void RunFile::checkFormat() const {
+  const hid_t f = m_file.id();
+  if (h5::hasAttribute(f, ".", "format")) {
+    const std::string format = textAttribute(f, ".", "format");
+    if (format != "riser-dsmc run")
+      throw core::BadFile(m_path + " is not a riser-dsmc run (format '" + format + "')");
+  }
+  if (!h5::hasAttribute(f, ".", "format_version")) return;
+  const double version = h5::numberAttribute(f, ".", "format_version");
+  if (version > static_cast<double>(core::RUN_FORMAT_VERSION)) {
+    throw core::BadFile(
+        fmt::format("{} has format version {}; this riser reads versions up to {}: use the riser "
+                    "that wrote it, or a newer one",
+                    m_path, version, core::RUN_FORMAT_VERSION));
+  }
+}
+
+template <class Read>
+auto RunFile::reading(Read&& read) const {
+  try {
+    return read();
+  } catch (const h5::Error& e) {
+    throw core::BadFile(m_path + " is damaged: " + e.what());
+  }
 }
 
 RunFile RunFile::openRun(const std::string& run_dir) {
@@ -142,7 +178,7 @@ RunFile RunFile::openRun(const std::string& run_dir) {
     const std::string path = locate(run_dir);
     try {
       return RunFile(path);
-    } catch (const h5::Error&) {
+    } catch (const core::BadFile&) {
       // A live writer's refusal passes, and so does a file renamed to run.h5 as we opened it;
       // a file nobody writes stays unreadable.
       const bool renamed =
@@ -269,10 +305,16 @@ void RunFile::scanParcels() {
 std::vector<double> RunFile::readField(Field field, std::size_t first, std::size_t count) const {
   if (!hasField(field)) throw h5::Error("'" + m_path + "': no /fields/" + fieldName(field));
   if (first + count > m_field_times.size()) throw h5::Error("field frames out of range");
-  return h5::readFrames(m_file.id(), std::string("fields/") + fieldName(field), first, count).data;
+  return reading([&] {
+    return h5::readFrames(m_file.id(), std::string("fields/") + fieldName(field), first, count).data;
+  });
 }
 
 ParcelFrame RunFile::readParcels(std::size_t k) const {
+  return reading([&] { return readSnapshot(k); });
+}
+
+ParcelFrame RunFile::readSnapshot(std::size_t k) const {
   const std::string& g = m_parcel_groups.at(k);
   const hid_t f = m_file.id();
   ParcelFrame p;
@@ -290,7 +332,7 @@ ParcelFrame RunFile::readParcels(std::size_t k) const {
 std::vector<double> RunFile::readSeries(const std::string& name) const {
   const std::string path = "time_series/" + name;
   if (!h5::exists(m_file.id(), path)) return {};
-  return h5::readFrames(m_file.id(), path, 0, m_series_samples).data;
+  return reading([&] { return h5::readFrames(m_file.id(), path, 0, m_series_samples).data; });
 }
 
 }  // namespace riser::postproc

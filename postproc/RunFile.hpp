@@ -77,7 +77,10 @@ class RunFile {
   /// RUN_DIR/run.h5 if it exists, else RUN_DIR/run.h5.partial; throws std::runtime_error if neither.
   static std::string locate(const std::string& run_dir);
 
-  /// Opens the file read-only as an SWMR reader (the writer may still hold it).
+  /// Opens the file read-only as an SWMR reader (the writer may still hold it). A file that
+  /// HDF5 cannot read (truncated, a metadata checksum fails), that is not a riser run, or
+  /// whose format_version is newer than core::RUN_FORMAT_VERSION is core::BadFile; so is a
+  /// read that fails later.
   explicit RunFile(const std::string& path);
   /// Opens the run in `run_dir` (locate()). A live writer keeps readers out for a moment as
   /// the run starts, every 32 parcel snapshots and as it ends, so while it holds the run's
@@ -120,6 +123,12 @@ class RunFile {
   std::size_t seriesSamples() const { return m_series_samples; }
 
  private:
+  /// Refuses a file of another format, or of a newer format version.
+  void checkFormat() const;
+  /// Runs `read`; an h5::Error in it becomes core::BadFile naming the file.
+  template <class Read>
+  auto reading(Read&& read) const;
+  ParcelFrame readSnapshot(std::size_t k) const;
   void readGrid();
   void readParticles();
   void readConfig();

@@ -13,6 +13,11 @@ PACKAGES=(
   python3 python3-numpy python3-matplotlib python3-h5py hdf5-tools
   slurm-wlm munge   # the localhost Slurm test of riser sweep --emit-slurm
 )
+# The ParaView tests (label paraview) need ParaView and, without a display, Xvfb; CI asks for
+# them (.ci/run sets RISER_WITH_PARAVIEW=1), elsewhere they skip when ParaView is absent.
+if [[ ${RISER_WITH_PARAVIEW:-0} == 1 ]]; then
+  PACKAGES+=(python3-paraview xvfb)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

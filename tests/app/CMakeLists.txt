@@ -1,5 +1,5 @@
 riser_add_test(app_tests
-  SOURCES CaseTest.cpp SimulationTest.cpp SweepTest.cpp CliTest.cpp ParticlePathsTest.cpp
+  SOURCES CaseTest.cpp SimulationTest.cpp SweepTest.cpp CliTest.cpp ParticlePathsTest.cpp CorruptFilesTest.cpp ConcurrencyTest.cpp
   LIBS riser_app
   LABELS app
   TIMEOUT 900)
@@ -79,3 +79,36 @@ target_compile_definitions(app_tracer_tests PRIVATE RISER_BINARY="$<TARGET_FILE:
 add_dependencies(app_tracer_tests riser)
 add_test(NAME TracerChannel.WallColumnsKeepTheInletConcentration COMMAND app_tracer_tests)
 set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200 ENVIRONMENT "${RISER_TEST_ENV}")
+
+# Issue #24, faults while writing: a file-size limit, a full disk (a tmpfs in a private mount
+# namespace) on run.h5 and on checkpoint.h5, a disk that cannot reserve space ahead (the
+# fallocate shim below), unusable output directories.
+add_library(riser_no_fallocate MODULE no_fallocate.c)
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.WriteFaults
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/write_faults.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_faults $<TARGET_FILE:riser_no_fallocate>)
+  set_tests_properties(App.WriteFaults PROPERTIES LABELS "app" TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
+
+# Issue #24, repeated kills: the quickstart killed with SIGKILL at three random (seeded, printed)
+# moments and restarted each time equals an uninterrupted run bit for bit (45 s on 2 cores,
+# the reference running beside it): labels app and long.
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.RepeatedKillsChangeNothing
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/repeated_kills.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/repeated_kills)
+  set_tests_properties(App.RepeatedKillsChangeNothing PROPERTIES LABELS "app;long" TIMEOUT 1800 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
+
+# Issue #24, ParaView for real: run.xmf of a DSMC and a DEM run opened by pvpython (under
+# xvfb-run), fields and parcels checked against run.h5, a PNG of the solids fraction (label
+# paraview; scripts/setup.sh installs ParaView when RISER_WITH_PARAVIEW=1, as .ci/run sets).
+if(SYSTEM_PYTHON3)
+  add_test(NAME App.ParaViewReadsRunXmf
+           COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/app/paraview_test.py $<TARGET_FILE:riser>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
+  set_tests_properties(App.ParaViewReadsRunXmf PROPERTIES LABELS "paraview" TIMEOUT 900 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${RISER_TEST_ENV}")
+endif()

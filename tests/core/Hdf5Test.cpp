@@ -193,7 +193,8 @@ TEST(Hdf5, SwmrReadersSeeAConsistentFileWhileItIsWrittenAndAfterTheWriterDies) {
 
 TEST(Hdf5, FilesOfTheOldFormatAreNotSwmrCapable) {
   const std::string path = (std::filesystem::temp_directory_path() / "riser_hdf5_old.h5").string();
-  { h5::File f(path, h5::Mode::Create); }
+  // HDF5's default format, as riser wrote before it used SWMR.
+  h5::Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   h5::File f(path, h5::Mode::WriteSwmr);
   EXPECT_FALSE(f.swmrCapable());
   EXPECT_THROW(f.startSwmr(), h5::Error);

@@ -67,7 +67,7 @@ TEST(RunOutput, WritesPartialThenRenamesAndReadsBack) {
   EXPECT_DOUBLE_EQ(sf.data[2 * 12 + 5], 2.05);  // frame 2, cell 5 = (i 1, j 1)
   EXPECT_EQ(h5::stringAttribute(f.id(), "fields/solids_fraction", "units"), "1");
   const std::string xmf = slurp(dir / "run.xmf");
-  EXPECT_NE(xmf.find("run.h5:/fields/solids_fraction"), std::string::npos);
+  EXPECT_NE(xmf.find(">run.h5</DataItem>"), std::string::npos);
   EXPECT_NE(xmf.find("<Time Value=\"0.2\"/>"), std::string::npos);
   EXPECT_NE(slurp(dir / "config.yaml").find("end_time: 1"), std::string::npos);
 }
@@ -221,11 +221,17 @@ TEST(RunOutput, ReadersWatchTheRunWhileItIsWritten) {
   EXPECT_FALSE(fs::exists(dir / "run.lock"));
   h5::File f((dir / "run.h5").string(), h5::Mode::Read);
   EXPECT_EQ(h5::readArray(f.id(), "time_series/parcels").data, (std::vector<double>{0, 10, 20}));
-  // Finished: run.xmf names the HDF5 datasets of run.h5 again, every frame.
+  // Finished: run.xmf names the bytes of every frame in run.h5 (ParaView's Xdmf3 reader
+  // drops attributes given as HDF5 hyperslabs).
   const std::string xmf = slurp(dir / "run.xmf");
-  EXPECT_EQ(xmf.find("Binary"), std::string::npos);
   EXPECT_NE(xmf.find("<Time Value=\"0.2\"/>"), std::string::npos);
-  EXPECT_NE(xmf.find("run.h5:/fields/solids_fraction"), std::string::npos);
+  EXPECT_EQ(xmf.find("run.h5.partial"), std::string::npos);
+  const auto sf = h5::readArray(f.id(), "fields/solids_fraction");
+  const auto raw = rawFramesOfXdmf(dir, grid.cells());
+  ASSERT_EQ(raw.size(), 3u);
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    EXPECT_EQ(raw[k], std::vector<double>(sf.data.begin() + 12 * k, sf.data.begin() + 12 * (k + 1))) << k;
+  }
 }
 
 // A writer killed after its checkpoint (here: a snapshot and two samples) leaves the file
@@ -285,7 +291,8 @@ TEST(RunOutput, ARunOfTheOldFormatContinuesWithoutSwmr) {
   const Grid grid = Grid::uniform(4, 3, 0.04, 0.03, 1e-6);
   fs::create_directories(dir);
   {
-    h5::File f((dir / "run.h5").string(), h5::Mode::Create);
+    // HDF5's default format, as riser wrote before it used SWMR.
+    const h5::Handle f(H5Fcreate((dir / "run.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     h5::Appendable time(f.id(), "time_series/time", {}, "s"),
         parcels(f.id(), "time_series/parcels", {}, "count");
     h5::Appendable ftime(f.id(), "fields/time", {}, "s"), sf(f.id(), "fields/solids_fraction", {3, 4}, "1");
@@ -296,7 +303,7 @@ TEST(RunOutput, ARunOfTheOldFormatContinuesWithoutSwmr) {
     RunOutput out(dir, grid, ResumePoint{1, 0, 0});
     sample(out, grid, 2);
     EXPECT_FALSE(out.watchable());
-    EXPECT_NE(slurp(dir / "run.xmf").find("run.h5.partial:/fields/solids_fraction"), std::string::npos);
+    EXPECT_NE(slurp(dir / "run.xmf").find(">run.h5.partial</DataItem>"), std::string::npos);
     out.finish(RunStatus::Completed, "");
   }
   h5::File f((dir / "run.h5").string(), h5::Mode::Read);
