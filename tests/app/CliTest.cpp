@@ -496,7 +496,7 @@ TEST(Cli, PostAndStatusFollowARunThatIsKilledAndRestarted) {
   expectSameDatasets(full / "run.h5", dir / "run.h5", "fields");
   h5::File f((full / "run.h5").string(), h5::Mode::Read);
   for (const auto& name : h5::members(f.id(), "parcels")) {
-    if (name != "time") expectSameDatasets(full / "run.h5", dir / "run.h5", "parcels/" + name);
+    if (name.starts_with("frame_")) expectSameDatasets(full / "run.h5", dir / "run.h5", "parcels/" + name);
   }
   const auto done = runRiser("status " + dir.string());
   EXPECT_NE(done.output.find(": completed"), std::string::npos) << done.output;

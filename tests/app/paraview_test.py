@@ -39,8 +39,10 @@ class Display:
             return
         read, write = os.pipe()
         # -displayfd: the server picks a free display and writes its number once it accepts clients.
+        # -noreset: an X server resets when its last client leaves, and refused the next one then.
         self.server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x1024x24",
-                                        "-nolisten", "tcp"], pass_fds=(write,), stderr=subprocess.DEVNULL)
+                                        "-nolisten", "tcp", "-noreset"], pass_fds=(write,),
+                                       stderr=subprocess.DEVNULL)
         os.close(write)
         with os.fdopen(read) as f:
             number = f.readline().strip()

@@ -151,7 +151,9 @@ class Faults:
         print("disk full on checkpoint.h5: previous checkpoint kept, no temporary, continued bit-identically")
 
     def disk_full_without_reservation(self):
-        r, copy = self.in_small_disk("1500k", "no_reservation", OUTPUT_FULL, preload=self.no_fallocate)
+        # No checkpoints, so that the disk fills in a write of run.h5, not of a checkpoint.
+        args = OUTPUT_FULL + ["--set", "run.checkpoint_interval=0"]
+        r, copy = self.in_small_disk("1500k", "no_reservation", args, preload=self.no_fallocate)
         named = os.path.join(self.mount, "run", "run.h5.partial")
         assert r.returncode == 1, f"exit {r.returncode}, not 1 (a crash is negative or > 128):\n{r.stderr}"
         assert f"run stopped: cannot write {named}" in r.stderr and "No space left on device" in r.stderr, r.stderr
