@@ -104,7 +104,8 @@ class Watcher:
             self.statuses_running += 1
 
     def xmf(self):
-        """The fields run.xmf names while running, read the way ParaView reads them (raw bytes)."""
+        """The fields run.xmf names, read the way ParaView reads them (raw bytes of run.h5.partial
+        while running, of run.h5 once finished)."""
         path = os.path.join(self.dir, "run.xmf")
         if not os.path.exists(path):
             return
@@ -113,8 +114,8 @@ class Watcher:
         items = re.findall(r'<Attribute Name="(\w+)".*?Seek="(\d+)" Dimensions="(\d+) (\d+)">([^<]+)</DataItem>',
                            text, re.S)
         if not items:
-            return  # already finished: run.xmf names run.h5's datasets
-        frames = text.count("<Time ")
+            return  # no frame yet
+        frames = text.count('<Grid Name="frame_')  # the field frames (a finished run.xmf also has snapshots)
         view = self.view("xmf_raw", items[0][4])
         if view is None:
             return  # renamed to run.h5 since run.xmf was read
