@@ -58,6 +58,8 @@ std::string shown(std::string path) {
   return path;
 }
 
+std::string shownOrTop(const std::string& path) { return path.empty() ? "(top level)" : shown(path); }
+
 std::vector<std::string> split(std::string_view path) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -120,6 +122,68 @@ std::string nodeKind(const YAML::Node& n) {
   return "'" + n.Scalar() + "'";
 }
 
+// Limits of a document's shape. A configuration nests a few levels and holds a few hundred
+// nodes; an alias may point back at its own anchor (`a: &x [*x]`, a cycle yaml-cpp builds) or
+// fan out exponentially ("billion laughs"), so the walk below stops at these bounds.
+constexpr int MAX_DEPTH = 32;
+constexpr std::size_t MAX_NODES = 100000;
+
+// Where a document came from, for the messages of checkShape: a file (positions from the
+// marks) or a --set value (the option's path).
+struct Origin {
+  std::string source;  // file name, or "--set PATH"
+  bool from_file = true;
+  std::string at(const YAML::Mark& mark) const {
+    return from_file ? fmt::format("{}:{}:{}", source, mark.line + 1, mark.column + 1) : source;
+  }
+};
+
+void checkShape(const YAML::Node& n, const std::string& path, const Origin& origin, int depth,
+                std::size_t& nodes);
+
+// One map: every key a plain name, none given twice. yaml-cpp keeps both entries of a
+// duplicated key and lookups return the first, so `nx: 20` then `nx: 30` would silently
+// mean 20; duplicates are found here, once, at load.
+void checkMap(const YAML::Node& map, const std::string& path, const Origin& origin, int depth,
+              std::size_t& nodes) {
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const YAML::Node& key = it->first;
+    if (!key.IsScalar()) {
+      throw ConfigError(fmt::format("{}: {}: a key must be a plain name, got {}", origin.at(key.Mark()),
+                                    shownOrTop(path), nodeKind(key)));
+    }
+    const std::string full = join(path, key.Scalar());
+    if (const auto [first, fresh] = seen.emplace(key.Scalar(), key.Mark()); !fresh) {
+      throw ConfigError(fmt::format("{}: {}: duplicated key (first given at line {}); give each key once",
+                                    origin.at(key.Mark()), shown(full), first->second.line + 1));
+    }
+    checkShape(it->second, full, origin, depth + 1, nodes);
+  }
+}
+
+// The whole tree under `n`: map keys (checkMap), depth and size bounds.
+void checkShape(const YAML::Node& n, const std::string& path, const Origin& origin, int depth,
+                std::size_t& nodes) {
+  if (depth > MAX_DEPTH) {
+    throw ConfigError(fmt::format("{}: {}: nested deeper than {} levels (an alias that contains itself?)",
+                                  origin.at(n.Mark()), shownOrTop(path), MAX_DEPTH));
+  }
+  if (++nodes > MAX_NODES) {
+    throw ConfigError(fmt::format("{}: {}: the document expands to more than {} values (aliases of aliases?)",
+                                  origin.at(n.Mark()), shownOrTop(path), MAX_NODES));
+  }
+  if (n.IsMap()) checkMap(n, path, origin, depth, nodes);
+  if (!n.IsSequence()) return;
+  std::size_t k = 0;
+  for (const auto& item : n) checkShape(item, join(path, std::to_string(k++)), origin, depth + 1, nodes);
+}
+
+void checkShape(const YAML::Node& doc, const std::string& path, const Origin& origin) {
+  std::size_t nodes = 0;
+  checkShape(doc, path, origin, 0, nodes);
+}
+
 }  // namespace
 
 // ---- Range ------------------------------------------------------------------------
@@ -158,6 +222,7 @@ Config Config::fromString(const std::string& text, const std::string& source) {
   if (!state->doc.IsMap()) {
     throw ConfigError(fmt::format("{}:1:1: the configuration must be a map of sections", source));
   }
+  checkShape(state->doc, "", Origin{source});
   return Config(std::move(state));
 }
 
@@ -182,6 +247,7 @@ void Config::set(std::string_view assignment) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("--set {}: cannot parse value '{}': {}", path, value, e.msg));
   }
+  checkShape(parsed, path, Origin{"--set " + path, false});
   const auto parts = split(path);
   YAML::Node current = m_state->doc;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -379,6 +445,9 @@ double scalarQuantity(const Node& node, std::string_view key, const YAML::Node& 
   } catch (const std::invalid_argument& e) {
     node.fail(key, fmt::format("expected a number{}: {}", unit.empty() ? "" : " in " + std::string(unit), e.what()));
   }
+  // from_chars reads "inf" and "nan", and a unit factor can overflow ("1e300 km"): no key
+  // means anything by a value that is not finite.
+  if (!std::isfinite(q.value)) node.fail(key, fmt::format("'{}' is not a finite number", n.Scalar()));
   const Dimension want = unit.empty() ? Dimension{} : parseUnit(unit).dimension;
   if (q.dimension == Dimension{}) return q.value;  // a bare number is SI
   if (!(q.dimension == want)) {
@@ -404,7 +473,11 @@ double Node::readNumeric(std::string_view key, std::string_view unit, std::optio
   } else {
     fail(key, fmt::format("required key is missing ({}{})", what, doc.empty() ? "" : ": " + std::string(doc)));
   }
-  if (integral && v != std::floor(v)) fail(key, fmt::format("expected a whole number, got {}", formatNumber(v)));
+  // Whole numbers beyond 2^53 are not exact in a double, and beyond 2^63 not a long.
+  constexpr double MAX_WHOLE = 9007199254740992.0;  // 2^53
+  if (integral && (v != std::floor(v) || std::abs(v) > MAX_WHOLE)) {
+    fail(key, fmt::format("expected a whole number of magnitude <= 2^53, got {}", formatNumber(v)));
+  }
   if (!range.contains(v)) {
     fail(key, fmt::format("value {}{} is out of range; allowed: {}", formatNumber(v),
                           unit.empty() ? "" : " " + std::string(unit), range.describe()));

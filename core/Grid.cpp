@@ -1,5 +1,7 @@
 #include "core/Grid.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,13 @@ Grid Grid::fromYaml(const Node& geometry, double default_depth) {
   const double height = geometry.quantity("height", "m", Range::positive(), "domain height (vertical, y)");
   const long nx = geometry.integer("nx", Range::closed(3, 100000), "cells across the width");
   const long ny = geometry.integer("ny", Range::closed(3, 100000), "cells along the height");
+  // Each bound alone allows 1e10 cells: far beyond any memory (the gas keeps ~40 doubles per
+  // cell) and beyond the int cell indices of the modules.
+  constexpr long MAX_CELLS = 100000000;
+  if (nx * ny > MAX_CELLS) {
+    geometry.fail("ny", fmt::format("nx x ny = {} cells; allowed: <= {} (about 32 GB of gas arrays)", nx * ny,
+                                    MAX_CELLS));
+  }
   const double depth = geometry.quantity("depth", "m", default_depth, Range::positive(),
                                          "out-of-plane depth of the pseudo-3D slab (default: one particle diameter, seed 000 sec. 2.2)");
   return uniform(static_cast<int>(nx), static_cast<int>(ny), width, height, depth);

@@ -53,6 +53,8 @@ Quantity namedUnit(std::string_view name) {
   throw std::invalid_argument("unknown unit '" + std::string(name) + "'");
 }
 
+constexpr int MAX_EXPONENT = 12;
+
 // One factor "name[^exp]" raised to sign * exp.
 void multiplyFactor(Quantity& q, std::string_view token, int sign) {
   int exponent = 1;
@@ -61,6 +63,11 @@ void multiplyFactor(Quantity& q, std::string_view token, int sign) {
     auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
     if (ec != std::errc() || ptr != digits.data() + digits.size()) {
       throw std::invalid_argument("bad exponent in unit '" + std::string(token) + "'");
+    }
+    // No physical unit needs more; the bound keeps the dimension sums far from int overflow.
+    if (exponent < -MAX_EXPONENT || exponent > MAX_EXPONENT) {
+      throw std::invalid_argument("exponent of '" + std::string(token) + "' is beyond +-" +
+                                  std::to_string(MAX_EXPONENT));
     }
     token = token.substr(0, caret);
   }

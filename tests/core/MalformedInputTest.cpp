@@ -89,6 +89,25 @@ const std::vector<Case> CASES = {
     {"end_time_zero", GOOD_GEOMETRY + "run: {end_time: 0 s}\n", {"run.end_time", "> 0"}},
     {"end_time_wrong_units", GOOD_GEOMETRY + "run: {end_time: 1 m}\n", {"run.end_time", "units of m", "expected s"}},
     {"key_for_other_model_side", GRID_ONLY + "boundaries: {left: {type: wall, pressure: 0}, bottom: {gas_velocity: 1}}\n", {"boundaries.left.pressure", "unknown key", "slip, type, velocity"}},
+    // Issue #24: yaml-cpp keeps both entries of a duplicated key and reads the first.
+    {"duplicate_key", "geometry:\n  width: 50 mm\n  height: 1 m\n  nx: 20\n  nx: 30\n  ny: 150\n", {"in.yaml:5:3", "geometry.nx", "duplicated key", "first given at line 4"}},
+    {"duplicate_key_in_flow_map", "geometry: {width: 50 mm, height: 1 m, nx: 40, ny: 150, nx: 41}\n", {"in.yaml:1:56", "geometry.nx", "duplicated key"}},
+    {"duplicate_key_quoted", "geometry: {width: 50 mm, height: 1 m, nx: 40, ny: 150, \"width\": 1 m}\n", {"geometry.width", "duplicated key"}},
+    {"duplicate_section", GOOD_GEOMETRY + "particles: {diameter: 1 um}\nparticles: {density: 2}\n", {"in.yaml:4:1", "particles: duplicated key", "first given at line 3"}},
+    {"key_is_a_list", GOOD_GEOMETRY + "? [a, b]\n: 1\n", {"in.yaml:3:3", "a key must be a plain name", "a list"}},
+    {"key_is_null", GOOD_GEOMETRY + "particles: {~: 1}\n", {"particles: a key must be a plain name", "null"}},
+    {"alias_cycle", GOOD_GEOMETRY + "particles: &p [*p]\n", {"particles.0.0", "nested deeper than 32 levels"}},
+    {"nested_too_deep", GOOD_GEOMETRY + "particles: " + std::string(40, '[') + std::string(40, ']') + "\n", {"nested deeper than 32 levels"}},
+    {"alias_expansion", GOOD_GEOMETRY + "a: &a [x, x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+                        "e: [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\n", {"expands to more than 100000 values"}},
+    // Issue #24, fuzzing and review of the ranges: values a range did not catch.
+    {"infinite_value", GOOD_GEOMETRY + "run: {end_time: inf}\n", {"run.end_time", "'inf' is not a finite number"}},
+    {"nan_value", GOOD_GEOMETRY + "particles: {density: nan}\n", {"particles.density", "not a finite number"}},
+    {"overflow_by_unit", "geometry: {width: 1e306 km, height: 1 m, nx: 40, ny: 150}\n", {"geometry.width", "'1e306 km' is not a finite number"}},
+    {"integer_beyond_2_53", GOOD_GEOMETRY + "particles: {real_per_parcel: 1e300}\n", {"particles.real_per_parcel", "whole number of magnitude <= 2^53"}},
+    {"unit_exponent_too_large", "geometry: {width: 1 m^2147483647, height: 1 m, nx: 40, ny: 150}\n", {"geometry.width", "beyond +-12"}},
+    {"too_many_cells", "geometry: {width: 50 mm, height: 1 m, nx: 100000, ny: 100000}\n", {"geometry.ny", "10000000000 cells", "<= 100000000"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Core, Malformed, ::testing::ValuesIn(CASES),
@@ -114,6 +133,17 @@ TEST(MalformedSet, OverrideOfUnknownKeyNamesTheOption) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("--set particles.diamter"), std::string::npos) << msg;
     EXPECT_NE(msg.find("did you mean 'diameter'"), std::string::npos) << msg;
+  }
+}
+
+TEST(MalformedSet, DuplicatedKeyInTheValue) {
+  auto cfg = Config::fromString(GOOD_GEOMETRY, "in.yaml");
+  try {
+    cfg.set("particles={diameter: 1 um, diameter: 2 um}");
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("--set particles: particles.diameter: duplicated key"), std::string::npos) << msg;
   }
 }
 

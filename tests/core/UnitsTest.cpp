@@ -39,3 +39,13 @@ TEST(Units, RejectsUnknownUnitsAndGarbage) {
   EXPECT_THROW(parseQuantity("abc"), std::invalid_argument);
   EXPECT_THROW(parseQuantity("2 m^x"), std::invalid_argument);
 }
+
+// Issue #24: "1/m^-2147483648" negated INT_MIN and large exponents overflowed the int
+// dimension sums (undefined behaviour). No unit needs more than 12.
+TEST(Units, RejectsExponentsBeyondTwelve) {
+  EXPECT_EQ(parseUnit("m^12").dimension.exponent[1], 12);
+  EXPECT_EQ(parseUnit("1/m^12").dimension.exponent[1], -12);
+  EXPECT_THROW(parseUnit("m^13"), std::invalid_argument);
+  EXPECT_THROW(parseUnit("1/m^-2147483648"), std::invalid_argument);
+  EXPECT_THROW(parseUnit("L^2147483647"), std::invalid_argument);
+}
