@@ -1,6 +1,7 @@
 # app: the `riser` command line and the run driver that wires the modules together.
 add_library(riser_app
   Case.cpp
+  CaseChecks.cpp
   CaseEstimates.cpp
   Checkpoint.cpp
   Commands.cpp

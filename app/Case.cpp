@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "agglomeration/CollisionRules.hpp"
+#include "app/CaseChecks.hpp"
 #include "gas/GasPhases.hpp"
 #include "particles/drag/DragLaws.hpp"
 
@@ -67,12 +68,8 @@ Case Case::fromConfig(core::Config config, const std::string& source) {
   }
   c.post = postproc::PostOptions::fromYaml(root.child("postproc"));
 
-  // Checks across sections.
   c.substeps();
-  // Every gas model steps in gas.time_step, and the run samples at whole gas steps.
-  if (c.gas.time_step > c.run.sample_interval) {
-    root.child("run").fail("sample_interval", "must not be shorter than gas.time_step");
-  }
+  checkAcrossSections(c);
   c.config.checkAllKeysUsed();
   return c;
 }

@@ -5,6 +5,7 @@ add_library(riser_gas
   Deardorff.cpp
   EigenPressureSolver.cpp
   FftPressureSolver.cpp
+  FlowLimits.cpp
   GasField.cpp
   GasMomentum.cpp
   GasParams.cpp

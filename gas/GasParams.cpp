@@ -47,6 +47,9 @@ GasParams GasParams::fromYaml(const core::Node& gas) {
   p.density = gas.quantity("density", "kg/m^3", p.density, core::Range::positive(), "gas density (constant)");
   p.viscosity = gas.quantity("viscosity", "Pa s", p.viscosity, core::Range::positive(), "laminar gas viscosity");
   p.time_step = gas.quantity("time_step", "s", p.time_step, core::Range::positive(), "gas time step");
+  p.temperature = gas.quantity("temperature", "K", p.temperature, core::Range::positive(),
+                               "gas temperature: sets the speed of sound of dry air, sqrt(1.4 R T / M), against "
+                               "which velocities are checked (Mach <= 0.3); the model is isothermal");
   p.gravity = gas.quantity("gravity", "m/s^2", p.gravity, {}, "gravitational acceleration, acting in -y");
   const std::vector<double> bf = gas.quantities("body_force", "N/m^3", {0.0, 0.0}, {},
                                                 "uniform body force on the gas [x, y] (periodic Poiseuille)");

@@ -37,6 +37,7 @@ struct GasParams {
   double density = 1.2;         ///< kg/m^3
   double viscosity = 1.5e-5;    ///< laminar, Pa s
   double time_step = 1e-5;      ///< s
+  double temperature = 293.15;  ///< K, for the speed of sound of the Mach-number check only
   double gravity = 9.80665;     ///< m/s^2, acting in -y
   double body_force_x = 0.0;    ///< N/m^3, acts like an imposed -dp/dx (weighted by ε_g)
   double body_force_y = 0.0;    ///< N/m^3

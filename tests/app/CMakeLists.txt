@@ -31,7 +31,8 @@ foreach(input ${input_files})
   else()
     add_test(NAME input_${name}
              COMMAND riser run ${input} --out ${CMAKE_CURRENT_BINARY_DIR}/input_runs/${name} --overwrite --no-post --threads 1
-                     --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4)
+                     --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4
+                     --set run.parcel_snapshot_interval=3e-4)
   endif()
   set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()

@@ -79,7 +79,37 @@ INSTANTIATE_TEST_SUITE_P(
         // Issue 18, item 12: removed, it did not conserve momentum (docs/dsmc.md).
         Bad{{"gas.coupling=implicit"},
             {"gas.coupling", "implicit was removed", "conserve momentum", "explicit"}},
-        Bad{{"gas.coupling=semi"}, {"gas.coupling", "unknown coupling 'semi'", "valid: explicit"}}),
+        Bad{{"gas.coupling=semi"}, {"gas.coupling", "unknown coupling 'semi'", "valid: explicit"}},
+        // Issue #24: an output interval longer than the run (tiny_riser: 20 ms) writes nothing.
+        Bad{{"run.sample_interval=30 ms"},
+            {"--set run.sample_interval", "longer than run.end_time (0.02 s)", "no field frame", "<= run.end_time"}},
+        Bad{{"run.series_interval=25 ms", "run.sample_interval=25 ms"},
+            {"run.series_interval", "longer than run.end_time", "no time-series sample"}},
+        Bad{{"run.parcel_snapshot_interval=1 s"}, {"run.parcel_snapshot_interval", "no parcel snapshot", "(0: none)"}},
+        // ... and one that is not a whole number of gas steps would be rounded silently.
+        Bad{{"run.sample_interval=2.56 ms"},
+            {"run.sample_interval", "whole multiple of gas.time_step (0.0001 s)", "nearest: 0.0026 s"}},
+        Bad{{"run.end_time=20.05 ms"}, {"run.end_time", "whole multiple of gas.time_step"}},
+        // Gas velocities beyond the incompressible model (Mach 0.3) or the step (CFL 0.7).
+        Bad{{"boundaries.bottom.gas_velocity=1e9 m/s"},
+            {"--set boundaries.bottom.gas_velocity", "Mach 2.91e+06", "up to Mach 0.3", "|u| <= 103 m/s",
+             "c = sqrt(gamma R T / M) = 343.2 m/s", "gas.temperature = 293.15 K"}},
+        Bad{{"boundaries.bottom.gas_velocity=20 m/s"},
+            {"boundaries.bottom.gas_velocity", "gas Courant number", "= 1 (0.0001 s, 0.002 m cells)",
+             "converges up to 0.7", "|u| <= 14 m/s"}},
+        Bad{{"boundaries.left.velocity=200 m/s"}, {"boundaries.left.velocity", "Mach 0.583"}},
+        Bad{{"gas.temperature=1 K", "boundaries.bottom.gas_velocity=10 m/s"},
+            {"boundaries.bottom.gas_velocity", "Mach 0.499", "T = gas.temperature = 1 K"}},
+        Bad{{"gas.initial.velocity_x=10 m/s"}, {"gas.initial.velocity_x", "Courant number", "0.001 m cells"}},
+        // Parcels that would cross more than a cell per particle step.
+        Bad{{"particles.inlet.velocity=50 m/s"},
+            {"particles.inlet.velocity", "1.25 cells per particles.time_step", "|u| <= 40 m/s"}},
+        Bad{{"particles.initial.velocity=[0, 50]"}, {"particles.initial.velocity", "cells per particles.time_step"}},
+        // Post-processing outside the run or the domain.
+        Bad{{"postproc.window=[0.01, 0.03]"}, {"postproc.window", "after run.end_time (0.02 s)"}},
+        Bad{{"postproc.profile_heights=[0.01, 0.05]"},
+            {"postproc.profile_heights", "0.05 m is above the domain (geometry.height = 0.04 m)"}},
+        Bad{{"geometry.nx=100000", "geometry.ny=100000"}, {"geometry.ny", "10000000000 cells"}}),
     [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
       std::string name;
       for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -87,6 +117,14 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Case, ExplicitCouplingIsStillAccepted) { EXPECT_EQ(loadError({"gas.coupling=explicit"}), ""); }
+
+// Issue #24: the limits reject only what is beyond them (CFL 0.695 and 0.35 cells per step).
+TEST(Case, VelocitiesInsideTheLimitsAreAccepted) {
+  EXPECT_EQ(loadError({"boundaries.bottom.gas_velocity=13.9 m/s", "particles.inlet.velocity=13.9 m/s"}), "");
+  EXPECT_EQ(loadError({"run.sample_interval=20 ms", "run.parcel_snapshot_interval=20 ms"}), "");
+  // The final checkpoint is written whatever the interval: a longer one loses nothing.
+  EXPECT_EQ(loadError({"run.checkpoint_interval=1 s"}), "");
+}
 
 TEST(Case, ErrorsInTheFileCarryTheLine) {
   const fs::path p = fs::temp_directory_path() / "riser_bad_case.yaml";

@@ -203,17 +203,20 @@ TEST(Cli, RunRecordsItsRadialDistribution) {
     const fs::path dir = fs::temp_directory_path() / (std::string("riser_cli_g0_") + enskog);
     const auto r =
         runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=2ms" +
-                 " --set collision.enskog=" + enskog);
+                 " --set run.parcel_snapshot_interval=2ms --set collision.enskog=" + enskog);
     ASSERT_EQ(r.status, 0) << r.output;
     riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
     EXPECT_EQ(riser::core::h5::stringAttribute(f.id(), "collision", "radial_distribution"), expected);
   }
 }
 
+// Parcels injected at 100 m/s, twice the runaway speed and (with 1e-5 s particle steps) half a
+// cell per step, so the input is valid (issue #24) and the run stops.
 TEST(Cli, BlowUpExitsOneAndKeepsTheFile) {
   const fs::path dir = fs::temp_directory_path() / "riser_cli_blowup";
   const auto r =
-      runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --set particles.inlet.velocity=500");
+      runRiser("run " + TINY + " --out " + dir.string() +
+               " --overwrite --set particles.inlet.velocity=100 --set particles.time_step=1e-5");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("run stopped: parcel"), std::string::npos) << r.output;
   riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
@@ -321,15 +324,18 @@ void expectSameDatasets(const fs::path& a, const fs::path& b, const std::string&
 }  // namespace
 
 // Issue 7: a run stopped at 9 ms and restarted to 20 ms is bit-identical to one that ran
-// 20 ms without stopping (the checkpoint is not on a field-frame boundary on purpose).
+// 20 ms without stopping (the checkpoint is not on a field-frame boundary on purpose). Parcel
+// snapshots every 5 ms: the first leg must write one (issue #24), the last (frame 4, 20 ms)
+// comes from the continuation.
 TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
   const fs::path full = fs::temp_directory_path() / "riser_restart_full";
   const fs::path part = fs::temp_directory_path() / "riser_restart_part";
-  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post").status, 0);
-  ASSERT_EQ(
-      runRiser("run " + TINY + " --out " + part.string() + " --overwrite --no-post --set run.end_time=9ms")
-          .status,
-      0);
+  const std::string snapshots = " --set run.parcel_snapshot_interval=5ms";
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post" + snapshots).status, 0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() + " --overwrite --no-post --set run.end_time=9ms" +
+                     snapshots)
+                .status,
+            0);
   const auto wall = [&] {
     return nlohmann::json::parse(std::ifstream(part / "summary.json"))["wall_time_s"].get<double>();
   };
@@ -337,7 +343,7 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
   const auto r = runRiser("run --restart " + part.string() + " --no-post --set run.end_time=20ms");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_GT(wall(), first_wall);  // the wall time is the whole run's, not the last invocation's
-  for (const char* group : {"time_series", "fields", "parcels/frame_2"}) {
+  for (const char* group : {"time_series", "fields", "parcels/frame_4"}) {
     expectSameDatasets(full / "run.h5", part / "run.h5", group);
   }
   expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", "particles/parcels");
@@ -384,7 +390,8 @@ TEST(Cli, DemRestartIsBitIdenticalToAnUninterruptedRun) {
 TEST(Cli, RestartRejectsAChangedGasStepAndKeepsTheRun) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_dt";
   ASSERT_EQ(
-      runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms")
+      runRiser("run " + TINY + " --out " + dir.string() +
+               " --overwrite --no-post --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms")
           .status,
       0);
   const auto before = fs::file_size(dir / "run.h5");
@@ -401,7 +408,10 @@ TEST(Cli, RestartRejectsAChangedGasStepAndKeepsTheRun) {
 // adds parcels of the new one), which DSMC collisions cannot conserve momentum with.
 TEST(Cli, RestartRejectsAChangedParcelWeight) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_weight";
-  ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms").status, 0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() +
+                     " --overwrite --no-post --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms")
+                .status,
+            0);
   const auto r = runRiser("run --restart " + dir.string() + " --no-post --set run.end_time=8ms --set particles.real_per_parcel=40");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("particles.real_per_parcel"), std::string::npos) << r.output;

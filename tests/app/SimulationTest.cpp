@@ -111,7 +111,8 @@ TEST(Simulation, ResultsDoNotDependOnThreadCount) {
 
 TEST(Simulation, RunawayParcelStopsWithDiagnosticAndKeepsData) {
   const fs::path dir = fs::temp_directory_path() / "riser_sim_blowup";
-  auto c = app::Case::load(TINY, {"particles.inlet.velocity=500 m/s"});
+  // 100 m/s is 0.5 cells per 1e-5 s particle step (allowed), and twice the runaway speed.
+  auto c = app::Case::load(TINY, {"particles.inlet.velocity=100 m/s", "particles.time_step=1e-5 s"});
   std::string message;
   {
     core::RunOutput out(dir, c.grid, true);

@@ -9,7 +9,7 @@ run:
   seed: 7
   series_interval: 10 ms
   sample_interval: 10 ms
-  parcel_snapshot_interval: 10 s
+  parcel_snapshot_interval: 0 s   # none
   checkpoint_interval: 10 s
   post: false
 geometry: {width: 50 mm, height: 100 mm, nx: 20, ny: 20}
