@@ -148,7 +148,7 @@ void checkMap(const YAML::Node& map, const std::string& path, const Origin& orig
               std::size_t& nodes) {
   std::map<std::string, YAML::Mark> seen;
   for (auto it = map.begin(); it != map.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;  // a copy: it-> returns a proxy that dies with the statement
     if (!key.IsScalar()) {
       throw ConfigError(fmt::format("{}: {}: a key must be a plain name, got {}", origin.at(key.Mark()),
                                     shownOrTop(path), nodeKind(key)));
@@ -317,13 +317,17 @@ void Config::checkAllKeysUsed() const {
 
 std::string Config::resolvedYaml() const {
   // Build an ordered tree of the recorded paths, then print it as block YAML.
+  // Children as two parallel lists: a std::pair<std::string, Tree> member names Tree while it
+  // is incomplete, which clang with libstdc++ 12 rejects (vector<Tree> is allowed, C++17).
   struct Tree {
-    std::vector<std::pair<std::string, Tree>> children;
+    std::vector<std::string> names;
+    std::vector<Tree> children;
     const Record* leaf = nullptr;
     Tree& at(const std::string& name) {
-      for (auto& [n, t] : children) if (n == name) return t;
-      children.emplace_back(name, Tree{});
-      return children.back().second;
+      for (std::size_t k = 0; k < names.size(); ++k)
+        if (names[k] == name) return children[k];
+      names.push_back(name);
+      return children.emplace_back();
     }
   } root;
   for (const auto& path : m_state->order) {
@@ -333,7 +337,9 @@ std::string Config::resolvedYaml() const {
   }
   std::string out;
   auto emit = [&](auto&& self, const Tree& t, int depth) -> void {
-    for (const auto& [name, child] : t.children) {
+    for (std::size_t k = 0; k < t.names.size(); ++k) {
+      const std::string& name = t.names[k];
+      const Tree& child = t.children[k];
       out += std::string(2 * depth, ' ') + name + ":";
       if (child.leaf) {
         out += " " + child.leaf->value;

@@ -121,11 +121,17 @@ std::size_t Parcels::firstCellOf(int part, int parts) const {
   const std::size_t n_cells = (m_bin_start.size() - 1) / m_subcells;
   if (part >= parts) return n_cells;
   const std::size_t target = size() * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
-  // cellStart is non-decreasing in c: binary search for the first c with cellStart(c) >= target.
-  const auto cells = std::views::iota(std::size_t{0}, n_cells);
-  const auto first =
-      std::ranges::partition_point(cells, [&](std::size_t c) { return cellStart(c) < target; });
-  return static_cast<std::size_t>(first - cells.begin());
+  // cellStart is non-decreasing in c: binary search for the first c with cellStart(c) >= target
+  // (written out: clang 14, of the sanitizer build, rejects libstdc++ 12's ranges::iota_view).
+  std::size_t lo = 0, hi = n_cells;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (cellStart(mid) < target)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
 }
 
 template <class T>
