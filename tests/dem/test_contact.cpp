@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "core/Config.hpp"
+#include "core/Hdf5.hpp"
 #include "dem_test_util.hpp"
 #include "dem/ContactLaw.hpp"
 
@@ -235,6 +237,31 @@ double wallRestitution(std::unique_ptr<ContactLaw> law, double v) {
   for (int n = 0; n < 1000000 && !(dem.counters().total_wall_collisions > 0 && dem.contacts().empty()); ++n)
     dem.step(dem.timeStep());
   return dem.parcels().u()[0] / v;
+}
+
+// Issue #24, found by UBSan in the sanitizer build: a wall contact's key (WALL_KEY + side,
+// above 2^63) is saved as a negative int64 and must come back from a checkpoint unchanged.
+TEST(WallContact, CheckpointKeepsTheWallKey) {
+  const auto setup = [] {
+    DemStepSetup s = test::periodicSetup(40 * DIAMETER, test::linearLaw(0.96), STEPS);
+    s.sides.left.kind = s.sides.right.kind = core::BoundaryKind::Wall;
+    return s;
+  };
+  DemStep dem(setup());
+  dem.add({{.x = 0.45 * DIAMETER, .y = 20 * DIAMETER, .u = -0.5, .diameter = DIAMETER, .density = test::DENSITY}});
+  dem.step(dem.timeStep());  // overlapping the wall x = 0
+  ASSERT_EQ(dem.contacts().size(), 1u);
+  ASSERT_EQ(dem.contacts()[0].b, DemStep::WALL_KEY);
+  const std::string path = (std::filesystem::temp_directory_path() / "riser_dem_wall_contact.h5").string();
+  {
+    core::h5::File file(path, core::h5::Mode::Create);
+    dem.save(file.id());
+  }
+  DemStep again(setup());
+  core::h5::File file(path, core::h5::Mode::Read);
+  again.restore(file.id());
+  ASSERT_EQ(again.contacts().size(), 1u);
+  EXPECT_EQ(again.contacts()[0].b, DemStep::WALL_KEY);
 }
 
 TEST(WallContact, WallRestitutionIsSeed001Value) {
