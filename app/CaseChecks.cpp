@@ -40,7 +40,8 @@ std::vector<Velocity> gasVelocities(const Case& c) {
                         {"bottom", c.boundaries.bottom, c.grid.dx},
                         {"top", c.boundaries.top, c.grid.dx}};
   for (const Wall& w : walls) {
-    if (w.b.kind == core::BoundaryKind::Wall) out.push_back({sides.child(w.side), "velocity", w.b.wall_velocity, w.cell});
+    if (w.b.kind == core::BoundaryKind::Wall)
+      out.push_back({sides.child(w.side), "velocity", w.b.wall_velocity, w.cell});
   }
   const core::Node initial = root.child("gas").child("initial");
   out.push_back({initial, "velocity_x", c.gas.initial.velocity_x, c.grid.dx});
@@ -52,11 +53,12 @@ std::vector<Velocity> gasVelocities(const Case& c) {
 void checkGasVelocity(const Velocity& v, const gas::GasParams& gas) {
   const double speed = std::abs(v.value), c = gas::speedOfSound(gas.temperature);
   if (speed > gas::MAX_MACH * c) {
-    v.node.fail(v.key, fmt::format("{:g} m/s is Mach {:.3g}: the incompressible gas model holds up to Mach {} "
-                                   "(|u| <= {:.4g} m/s at the speed of sound c = sqrt(gamma R T / M) = {:.4g} m/s "
-                                   "of dry air, gamma = {:g}, M = {:g} g/mol, T = gas.temperature = {:g} K)",
-                                   v.value, speed / c, gas::MAX_MACH, gas::MAX_MACH * c, c,
-                                   core::AIR_HEAT_CAPACITY_RATIO, core::AIR_MOLAR_MASS * 1e3, gas.temperature));
+    v.node.fail(v.key,
+                fmt::format("{:g} m/s is Mach {:.3g}: the incompressible gas model holds up to Mach {} "
+                            "(|u| <= {:.4g} m/s at the speed of sound c = sqrt(gamma R T / M) = {:.4g} m/s "
+                            "of dry air, gamma = {:g}, M = {:g} g/mol, T = gas.temperature = {:g} K)",
+                            v.value, speed / c, gas::MAX_MACH, gas::MAX_MACH * c, c,
+                            core::AIR_HEAT_CAPACITY_RATIO, core::AIR_MOLAR_MASS * 1e3, gas.temperature));
   }
   const double cfl = speed * gas.time_step / v.cell;
   if (cfl > gas::MAX_CFL) {
@@ -73,18 +75,48 @@ void checkGasVelocity(const Velocity& v, const gas::GasParams& gas) {
 void checkParcelVelocity(const Velocity& v, double time_step) {
   const double cells = std::abs(v.value) * time_step / v.cell;
   if (cells > 1.0) {
-    v.node.fail(v.key, fmt::format("{:g} m/s moves a parcel {:.3g} cells per particles.time_step ({:g} s, {:g} m "
-                                   "cells); allowed: |u| <= {:.4g} m/s (one cell per step), or a shorter step",
-                                   v.value, cells, time_step, v.cell, v.cell / time_step));
+    v.node.fail(v.key,
+                fmt::format("{:g} m/s moves a parcel {:.3g} cells per particles.time_step ({:g} s, {:g} m "
+                            "cells); allowed: |u| <= {:.4g} m/s (one cell per step), or a shorter step",
+                            v.value, cells, time_step, v.cell, v.cell / time_step));
   }
 }
 
 void checkParcelVelocities(const Case& c) {
   const core::Node particles = c.config.root().child("particles");
   const auto& p = c.particles;
-  if (p.inlet.enabled) checkParcelVelocity({particles.child("inlet"), "velocity", p.inlet.velocity, c.grid.dy}, p.time_step);
+  const double cell = std::min(c.grid.dx, c.grid.dy);
+  if (p.inlet.enabled)
+    checkParcelVelocity({particles.child("inlet"), "velocity", p.inlet.velocity, c.grid.dy}, p.time_step);
   const double initial = std::hypot(p.initial.velocity_x, p.initial.velocity_y);
-  checkParcelVelocity({particles.child("initial"), "velocity", initial, std::min(c.grid.dx, c.grid.dy)}, p.time_step);
+  checkParcelVelocity({particles.child("initial"), "velocity", initial, cell}, p.time_step);
+  // The initial velocities are Gaussian about the mean: three standard deviations.
+  const double spread = 3.0 * std::sqrt(p.initial.granular_temperature);
+  checkParcelVelocity({particles.child("initial"), "granular_temperature", spread, cell}, p.time_step);
+}
+
+/// Parcels are counted in 64-bit integers and held in memory (~170 B each): an inlet or an
+/// initial fill of more than 1e9 parcels is a mistake of units or of real_per_parcel.
+void checkParcelCounts(const Case& c) {
+  constexpr double MAX_PARCELS = 1e9;
+  const core::Node particles = c.config.root().child("particles");
+  const auto& p = c.particles;
+  const double initial = p.initialParcels(c.grid.volume());
+  if (initial > MAX_PARCELS) {
+    particles.child("initial").fail("solids_fraction",
+                                    fmt::format("places {:.3g} parcels; allowed: <= {:g} (raise "
+                                                "particles.real_per_parcel)",
+                                                initial, MAX_PARCELS));
+  }
+  if (!p.inlet.enabled || c.boundaries.bottom.kind != core::BoundaryKind::Inlet) return;
+  const double per_step = p.inlet.realRate(c.grid.crossSection(), p.mass()) / p.real_per_parcel * p.time_step;
+  if (per_step > MAX_PARCELS) {
+    particles.child("inlet").fail(
+        p.inlet.by_mass ? "mass_flux" : "number_flux",
+        fmt::format("injects {:.3g} parcels per particle step; allowed: <= {:g} (raise "
+                    "particles.real_per_parcel)",
+                    per_step, MAX_PARCELS));
+  }
 }
 
 /// The run samples at whole gas steps: an interval that is not a multiple would be rounded
@@ -93,14 +125,19 @@ void checkWholeGasSteps(const core::Node& run, const char* key, double interval,
   if (interval == 0.0) return;  // "none" where the key allows it
   const double steps = interval / gas_step;
   if (steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
-    run.fail(key, fmt::format("{:g} s must be a whole multiple of gas.time_step ({:g} s); nearest: {:g} s", interval,
-                              gas_step, std::max(1.0, std::round(steps)) * gas_step));
+    run.fail(key, fmt::format("{:g} s must be a whole multiple of gas.time_step ({:g} s); nearest: {:g} s",
+                              interval, gas_step, std::max(1.0, std::round(steps)) * gas_step));
   }
 }
 
 void checkRunTiming(const Case& c) {
   const core::Node run = c.config.root().child("run");
   const double dt = c.gas.time_step;
+  // The run counts gas steps in a long, rounded from end_time / dt.
+  if (c.run.end_time / dt > 9007199254740992.0) {
+    run.fail("end_time",
+             fmt::format("is {:.3g} gas steps of {:g} s; allowed: <= 2^53", c.run.end_time / dt, dt));
+  }
   checkWholeGasSteps(run, "end_time", c.run.end_time, dt);
   checkWholeGasSteps(run, "series_interval", c.run.series_interval, dt);
   checkWholeGasSteps(run, "sample_interval", c.run.sample_interval, dt);
@@ -108,17 +145,15 @@ void checkRunTiming(const Case& c) {
   checkWholeGasSteps(run, "checkpoint_interval", c.run.checkpoint_interval, dt);
 }
 
-/// A window or a profile height outside the run or the domain would post-process nothing.
+/// A profile height above the domain would sample the top row silently (Grid::row clamps).
+/// postproc.window is not checked against run.end_time: a run made in legs keeps the window
+/// of the whole run, and a window with fewer than two frames is an error of `riser post`.
 void checkPostprocessing(const Case& c) {
   const core::Node post = c.config.root().child("postproc");
-  if (c.post.window_end > c.run.end_time) {
-    post.fail("window", fmt::format("ends at {:g} s, after run.end_time ({:g} s); allowed: t1 <= run.end_time",
-                                    c.post.window_end, c.run.end_time));
-  }
   for (double h : c.post.profile_heights) {
     if (h > c.grid.height) {
-      post.fail("profile_heights", fmt::format("{:g} m is above the domain (geometry.height = {:g} m)", h,
-                                               c.grid.height));
+      post.fail("profile_heights",
+                fmt::format("{:g} m is above the domain (geometry.height = {:g} m)", h, c.grid.height));
     }
   }
 }
@@ -129,6 +164,7 @@ void checkAcrossSections(const Case& c) {
   checkRunTiming(c);
   for (const Velocity& v : gasVelocities(c)) checkGasVelocity(v, c.gas);
   checkParcelVelocities(c);
+  checkParcelCounts(c);
   checkPostprocessing(c);
 }
 

@@ -3,7 +3,7 @@
 /// it is read; these checks compare keys of different sections, after all are read: output
 /// intervals against the gas step, every configured gas velocity against the Mach number and
 /// the Courant number the gas model takes (gas/FlowLimits.hpp), parcel velocities against the
-/// particle step, and the post-processing window and heights against the run and the domain.
+/// particle step, parcel counts against memory, and profile heights against the domain.
 /// Each failure is a ConfigError naming the key, its line and what is allowed.
 
 namespace riser::app {

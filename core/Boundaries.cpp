@@ -13,13 +13,17 @@ Boundary readSide(const Node& side, const std::string& default_type, bool latera
   if (type == "wall") {
     b.kind = BoundaryKind::Wall;
     b.slip = side.flag("slip", false, "free-slip gas wall instead of no-slip");
-    b.wall_velocity = side.quantity("velocity", "m/s", 0.0, {}, "tangential wall velocity (moving lid)");
+    b.wall_velocity = side.quantity(
+        "velocity", "m/s", 0.0, {},
+        "tangential wall velocity (moving lid); Mach <= 0.3 and gas CFL <= 0.7 (docs/gas.md, Limits)");
   } else if (type == "periodic") {
     b.kind = BoundaryKind::Periodic;
   } else if (type == "inlet") {
     b.kind = BoundaryKind::Inlet;
-    b.gas_velocity = side.quantity("gas_velocity", "m/s", Range::nonNegative(),
-                                   "superficial gas velocity entering (interstitial = this / porosity)");
+    b.gas_velocity =
+        side.quantity("gas_velocity", "m/s", Range::nonNegative(),
+                      "superficial gas velocity entering (interstitial = this / porosity); Mach <= 0.3 and "
+                      "gas CFL <= 0.7 (docs/gas.md, Limits)");
   } else {
     b.kind = BoundaryKind::Outlet;
     b.pressure = side.quantity("pressure", "Pa", 0.0, {}, "static outlet pressure (gauge)");

@@ -37,8 +37,10 @@ SolverParams SolverParams::fromYaml(const core::Node& s) {
 InitialParams InitialParams::fromYaml(const core::Node& n) {
   InitialParams p;
   p.from_inlet = n.flag("from_inlet", false, "start from plug flow at the inlet's interstitial velocity");
-  p.velocity_x = n.quantity("velocity_x", "m/s", 0.0, {}, "uniform initial interstitial x-velocity");
-  p.velocity_y = n.quantity("velocity_y", "m/s", 0.0, {}, "uniform initial interstitial y-velocity");
+  p.velocity_x = n.quantity("velocity_x", "m/s", 0.0, {},
+                            "uniform initial interstitial x-velocity; Mach <= 0.3, gas CFL <= 0.7");
+  p.velocity_y = n.quantity("velocity_y", "m/s", 0.0, {},
+                            "uniform initial interstitial y-velocity; Mach <= 0.3, gas CFL <= 0.7");
   return p;
 }
 
@@ -47,9 +49,10 @@ GasParams GasParams::fromYaml(const core::Node& gas) {
   p.density = gas.quantity("density", "kg/m^3", p.density, core::Range::positive(), "gas density (constant)");
   p.viscosity = gas.quantity("viscosity", "Pa s", p.viscosity, core::Range::positive(), "laminar gas viscosity");
   p.time_step = gas.quantity("time_step", "s", p.time_step, core::Range::positive(), "gas time step");
-  p.temperature = gas.quantity("temperature", "K", p.temperature, core::Range::positive(),
-                               "gas temperature: sets the speed of sound of dry air, sqrt(1.4 R T / M), against "
-                               "which velocities are checked (Mach <= 0.3); the model is isothermal");
+  p.temperature =
+      gas.quantity("temperature", "K", p.temperature, core::Range::positive(),
+                   "gas temperature: sets the speed of sound of dry air, sqrt(1.4 R T / M), against "
+                   "which velocities are checked (Mach <= 0.3); the model is isothermal");
   p.gravity = gas.quantity("gravity", "m/s^2", p.gravity, {}, "gravitational acceleration, acting in -y");
   const std::vector<double> bf = gas.quantities("body_force", "N/m^3", {0.0, 0.0}, {},
                                                 "uniform body force on the gas [x, y] (periodic Poiseuille)");

@@ -19,7 +19,8 @@ InletParams readInlet(const core::Node& node) {
     in.number_flux = node.quantity("number_flux", "1/s", core::Range::nonNegative(),
                                    "real particles entering per second (seed 000 Table 1: 1e6)");
   }
-  in.velocity = node.quantity("velocity", "m/s", core::Range::nonNegative(), "vertical velocity of entering parcels");
+  in.velocity = node.quantity("velocity", "m/s", core::Range::nonNegative(),
+                              "vertical velocity of entering parcels; at most one cell per particle step");
   return in;
 }
 
@@ -27,9 +28,11 @@ InitialParams readInitial(const core::Node& node) {
   InitialParams init;
   init.solids_fraction = node.number("solids_fraction", 0.0, core::Range::closed(0.0, 0.6),
                                      "solids volume fraction placed uniformly at t = 0");
-  init.granular_temperature = node.quantity("granular_temperature", "m^2/s^2", 0.0, core::Range::nonNegative(),
-                                            "variance of each velocity component at t = 0");
-  const auto vel = node.quantities("velocity", "m/s", {0.0, 0.0}, {}, "mean initial velocity [u, v]");
+  init.granular_temperature = node.quantity(
+      "granular_temperature", "m^2/s^2", 0.0, core::Range::nonNegative(),
+      "variance of each velocity component at t = 0; 3 sigma at most one cell per particle step");
+  const auto vel = node.quantities("velocity", "m/s", {0.0, 0.0}, {},
+                                   "mean initial velocity [u, v]; at most one cell per particle step");
   if (vel.size() != 2) node.fail("velocity", "expected [u, v]");
   init.velocity_x = vel[0];
   init.velocity_y = vel[1];

@@ -61,8 +61,9 @@ PostOptions PostOptions::fromYaml(const core::Node& node) {
                                   "default window: this last fraction of the run (seed 000: 0.6)");
   o.probe_r_over_d = node.numbers("probes", o.probe_r_over_d, Range::closed(0.0, 0.5),
                                   "lateral probe positions r/D from the axis (seed 000 Fig. 3)");
-  o.profile_heights = node.quantities("profile_heights", "m", o.profile_heights, Range::nonNegative(),
-                                      "heights of lateral profiles and traces (default y/H = 0.1..0.9)");
+  o.profile_heights =
+      node.quantities("profile_heights", "m", o.profile_heights, Range::nonNegative(),
+                      "heights of lateral profiles and traces, <= geometry.height (default y/H = 0.1..0.9)");
   if (node.has("analyses")) {
     // A list of names, each checked against the registry here, with the key's line.
     o.analyses.clear();

@@ -82,10 +82,12 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"gas.coupling=semi"}, {"gas.coupling", "unknown coupling 'semi'", "valid: explicit"}},
         // Issue #24: an output interval longer than the run (tiny_riser: 20 ms) writes nothing.
         Bad{{"run.sample_interval=30 ms"},
-            {"--set run.sample_interval", "longer than run.end_time (0.02 s)", "no field frame", "<= run.end_time"}},
+            {"--set run.sample_interval", "longer than run.end_time (0.02 s)", "no field frame",
+             "<= run.end_time"}},
         Bad{{"run.series_interval=25 ms", "run.sample_interval=25 ms"},
             {"run.series_interval", "longer than run.end_time", "no time-series sample"}},
-        Bad{{"run.parcel_snapshot_interval=1 s"}, {"run.parcel_snapshot_interval", "no parcel snapshot", "(0: none)"}},
+        Bad{{"run.parcel_snapshot_interval=1 s"},
+            {"run.parcel_snapshot_interval", "no parcel snapshot", "(0: none)"}},
         // ... and one that is not a whole number of gas steps would be rounded silently.
         Bad{{"run.sample_interval=2.56 ms"},
             {"run.sample_interval", "whole multiple of gas.time_step (0.0001 s)", "nearest: 0.0026 s"}},
@@ -104,9 +106,17 @@ INSTANTIATE_TEST_SUITE_P(
         // Parcels that would cross more than a cell per particle step.
         Bad{{"particles.inlet.velocity=50 m/s"},
             {"particles.inlet.velocity", "1.25 cells per particles.time_step", "|u| <= 40 m/s"}},
-        Bad{{"particles.initial.velocity=[0, 50]"}, {"particles.initial.velocity", "cells per particles.time_step"}},
-        // Post-processing outside the run or the domain.
-        Bad{{"postproc.window=[0.01, 0.03]"}, {"postproc.window", "after run.end_time (0.02 s)"}},
+        Bad{{"particles.initial.velocity=[0, 50]"},
+            {"particles.initial.velocity", "cells per particles.time_step"}},
+        Bad{{"particles.initial.granular_temperature=1000"},
+            {"particles.initial.granular_temperature", "cells per particles.time_step"}},
+        // Parcel counts beyond memory (and a 1e300 s run beyond the step counter).
+        Bad{{"particles.inlet.mass_flux=1e20"},
+            {"particles.inlet.mass_flux", "parcels per particle step", "<= 1e+09"}},
+        Bad{{"particles.initial.solids_fraction=0.5", "geometry.depth=1 mm"},
+            {"particles.initial.solids_fraction", "parcels; allowed: <= 1e+09"}},
+        Bad{{"run.end_time=1e300"}, {"run.end_time", "gas steps", "<= 2^53"}},
+        // A profile above the domain.
         Bad{{"postproc.profile_heights=[0.01, 0.05]"},
             {"postproc.profile_heights", "0.05 m is above the domain (geometry.height = 0.04 m)"}},
         Bad{{"geometry.nx=100000", "geometry.ny=100000"}, {"geometry.ny", "10000000000 cells"}}),

@@ -214,9 +214,8 @@ TEST(Cli, RunRecordsItsRadialDistribution) {
 // cell per step, so the input is valid (issue #24) and the run stops.
 TEST(Cli, BlowUpExitsOneAndKeepsTheFile) {
   const fs::path dir = fs::temp_directory_path() / "riser_cli_blowup";
-  const auto r =
-      runRiser("run " + TINY + " --out " + dir.string() +
-               " --overwrite --set particles.inlet.velocity=100 --set particles.time_step=1e-5");
+  const auto r = runRiser("run " + TINY + " --out " + dir.string() +
+                          " --overwrite --set particles.inlet.velocity=100 --set particles.time_step=1e-5");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("run stopped: parcel"), std::string::npos) << r.output;
   riser::core::h5::File f((dir / "run.h5").string(), riser::core::h5::Mode::Read);
@@ -331,9 +330,10 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
   const fs::path full = fs::temp_directory_path() / "riser_restart_full";
   const fs::path part = fs::temp_directory_path() / "riser_restart_part";
   const std::string snapshots = " --set run.parcel_snapshot_interval=5ms";
-  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post" + snapshots).status, 0);
-  ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() + " --overwrite --no-post --set run.end_time=9ms" +
-                     snapshots)
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + " --overwrite --no-post" + snapshots).status,
+            0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + part.string() +
+                     " --overwrite --no-post --set run.end_time=9ms" + snapshots)
                 .status,
             0);
   const auto wall = [&] {
@@ -389,11 +389,10 @@ TEST(Cli, DemRestartIsBitIdenticalToAnUninterruptedRun) {
 
 TEST(Cli, RestartRejectsAChangedGasStepAndKeepsTheRun) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_dt";
-  ASSERT_EQ(
-      runRiser("run " + TINY + " --out " + dir.string() +
-               " --overwrite --no-post --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms")
-          .status,
-      0);
+  ASSERT_EQ(runRiser("run " + TINY + " --out " + dir.string() +
+                     " --overwrite --no-post --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms")
+                .status,
+            0);
   const auto before = fs::file_size(dir / "run.h5");
   // The clock counts gas steps, so a different gas step would misplace every later time.
   const auto r = runRiser("run --restart " + dir.string() +
