@@ -16,6 +16,22 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(RISER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RISER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The checked builds of issue #24 (./test.sh --sanitize, build-asan/): every object with
+# AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report (no recovery);
+# RISER_FUZZ adds the libFuzzer targets of tests/fuzz (clang only) and implies RISER_SANITIZE.
+option(RISER_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(RISER_FUZZ "Build the libFuzzer targets (clang); implies RISER_SANITIZE" OFF)
+if(RISER_FUZZ)
+  set(RISER_SANITIZE ON)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RISER_FUZZ needs clang for libFuzzer: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+endif()
+if(RISER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: each one is used for what it is best at (see README, "Dependencies").
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # small dense vectors, sparse fallback solver
@@ -44,6 +60,14 @@ add_subdirectory(dsmc)
 add_subdirectory(dem)
 add_subdirectory(postproc)
 add_subdirectory(app)
+if(RISER_FUZZ)
+  # Coverage feedback for the fuzzer from the input layer: the loader and units (core) and the
+  # case validation (app). The physics modules run under the sanitizers without it, so the
+  # fast tests of the same build are not slowed by it.
+  foreach(lib riser_core riser_app)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
 
 if(RISER_BUILD_TESTS)
   enable_testing()

@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev libfmt-dev librandom123-dev nlohmann-json3-dev
   python3 python3-numpy python3-matplotlib python3-h5py hdf5-tools
   slurm-wlm munge   # the localhost Slurm test of riser sweep --emit-slurm
+  clang libclang-rt-14-dev libomp-14-dev llvm-14   # ./test.sh --sanitize: ASan/UBSan, libFuzzer, symbolizer
 )
 
 missing=()
@@ -36,7 +37,9 @@ if ((${#missing[@]})); then
 fi
 
 JOBS="${RISER_JOBS:-$(nproc)}"
+# RISER_CMAKE_ARGS: extra configure options of this build directory (test.sh --sanitize).
+read -ra CMAKE_ARGS <<<"${RISER_CMAKE_ARGS:-}"
 if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${CMAKE_ARGS[@]}" >/dev/null
 fi
 cmake --build "$BUILD_DIR" -j "$JOBS" "$@"

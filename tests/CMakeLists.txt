@@ -28,7 +28,15 @@ function(riser_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core gas agglomeration particles dsmc dem postproc app)
+# The sanitizer build runs the fast labels (and fuzz) only: it leaves the executables of the
+# long tests and the figure tools out of `all`.
+function(riser_skip_in_sanitizer_build)
+  if(RISER_SANITIZE)
+    set_target_properties(${ARGN} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endfunction()
+
+foreach(module core gas agglomeration particles dsmc dem postproc app fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -54,10 +54,14 @@ riser_add_test(app_dem_tests
 
 # The quickstart and the DEM small riser against references of the code before the
 # architecture change (issue #17), bit for bit; skipped on a SIMD class without references.
-add_test(NAME App.BitIdentityWithReferences
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/app/bit_identity_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/bit_identity)
-set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+# The references are the Release build's (gcc, target_clones): the sanitizer build, compiled
+# by clang without the clones, differs at round-off and does not run this test.
+if(NOT RISER_SANITIZE)
+  add_test(NAME App.BitIdentityWithReferences
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/app/bit_identity_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/bit_identity)
+  set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
 
 # Issue #25: h5py, `riser post`, `riser status` and run.xmf (ParaView, if installed) on a
 # running run see a consistent file, and the run they watched is identical to one nobody watched.
@@ -77,3 +81,5 @@ target_compile_definitions(app_tracer_tests PRIVATE RISER_BINARY="$<TARGET_FILE:
 add_dependencies(app_tracer_tests riser)
 add_test(NAME TracerChannel.WallColumnsKeepTheInletConcentration COMMAND app_tracer_tests)
 set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200 ENVIRONMENT "${RISER_TEST_ENV}")
+
+riser_skip_in_sanitizer_build(app_regression_tests app_tracer_tests)

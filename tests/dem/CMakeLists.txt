@@ -14,3 +14,5 @@ add_executable(dem_long_tests test_long.cpp)
 target_link_libraries(dem_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
 add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
 set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 480 ENVIRONMENT "${RISER_TEST_ENV}")
+
+riser_skip_in_sanitizer_build(dem_long_tests dem_verify)

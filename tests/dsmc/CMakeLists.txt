@@ -23,3 +23,5 @@ endforeach()
 add_executable(dsmc_verify run_verification.cpp)
 target_link_libraries(dsmc_verify PRIVATE riser_dsmc riser_warnings)
 target_include_directories(dsmc_verify PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+riser_skip_in_sanitizer_build(dsmc_long_tests dsmc_verify)

@@ -19,3 +19,5 @@ set_tests_properties(GasCavity.Re100CentrelinesMatchGhia PROPERTIES LABELS "gas;
 add_executable(gas_cavity_tool cavity_tool.cpp)
 target_link_libraries(gas_cavity_tool PRIVATE riser_gas riser_warnings)
 target_compile_definitions(gas_cavity_tool PRIVATE RISER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+riser_skip_in_sanitizer_build(gas_cavity_tests gas_cavity_tool)

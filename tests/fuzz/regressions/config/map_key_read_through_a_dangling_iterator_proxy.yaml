@@ -1,0 +1,1 @@
+geometry: {width: 50 mm, height: 1 m, nx: 40}
