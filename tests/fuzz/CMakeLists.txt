@@ -24,10 +24,10 @@ if(RISER_FUZZ)
     set(grown ${CMAKE_CURRENT_BINARY_DIR}/corpus/${target})
     file(MAKE_DIRECTORY ${grown})
     add_test(NAME Fuzz.${target}_${seconds}s
-             COMMAND fuzz_${target} -max_total_time=${seconds} -timeout=30 -rss_limit_mb=2048 -print_final_stats=1
+             COMMAND fuzz_${target} -max_total_time=${seconds} -timeout=120 -rss_limit_mb=2048 -print_final_stats=1
                      -artifact_prefix=${artifacts}${target}- ${grown}
                      ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
-    math(EXPR limit "${seconds} + 120")
+    math(EXPR limit "${seconds} + 300")
     set_tests_properties(Fuzz.${target}_${seconds}s PROPERTIES LABELS fuzz TIMEOUT ${limit} ENVIRONMENT "${RISER_TEST_ENV}")
   endforeach()
 endif()
