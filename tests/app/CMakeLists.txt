@@ -34,7 +34,7 @@ foreach(input ${input_files})
     add_test(NAME input_${name}
              COMMAND riser run ${input} --out ${CMAKE_CURRENT_BINARY_DIR}/input_runs/${name} --overwrite --no-post --threads 1
                      --set run.end_time=3e-4 --set run.series_interval=1e-4 --set run.sample_interval=1e-4
-                     ${input_overrides_${name}})
+                     --set run.parcel_snapshot_interval=3e-4 ${input_overrides_${name}})
   endif()
   set_tests_properties(input_${name} PROPERTIES LABELS "inputs" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
@@ -56,10 +56,14 @@ riser_add_test(app_dem_tests
 
 # The quickstart and the DEM small riser against references of the code before the
 # architecture change (issue #17), bit for bit; skipped on a SIMD class without references.
-add_test(NAME App.BitIdentityWithReferences
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/app/bit_identity_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/bit_identity)
-set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+# The references are the Release build's (gcc, target_clones): the sanitizer build, compiled
+# by clang without the clones, differs at round-off and does not run this test.
+if(NOT RISER_SANITIZE)
+  add_test(NAME App.BitIdentityWithReferences
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/app/bit_identity_test.sh $<TARGET_FILE:riser> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/bit_identity)
+  set_tests_properties(App.BitIdentityWithReferences PROPERTIES LABELS "app" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${RISER_TEST_ENV}")
+endif()
 
 # Issue #25: h5py, `riser post`, `riser status` and run.xmf (ParaView, if installed) on a
 # running run see a consistent file, and the run they watched is identical to one nobody watched.
@@ -112,3 +116,5 @@ if(SYSTEM_PYTHON3)
   set_tests_properties(App.ParaViewReadsRunXmf PROPERTIES LABELS "paraview" TIMEOUT 900 SKIP_RETURN_CODE 77
                        ENVIRONMENT "${RISER_TEST_ENV}")
 endif()
+
+riser_skip_in_sanitizer_build(app_regression_tests app_tracer_tests)

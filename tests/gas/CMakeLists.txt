@@ -33,3 +33,5 @@ foreach(re 20 40)
   set_tests_properties(GasWake.Re${re}DragAndRecirculationMatchDennisChang PROPERTIES LABELS "gas;long" TIMEOUT 900
                        ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
+
+riser_skip_in_sanitizer_build(gas_cavity_tests gas_cavity_tool gas_wake_tests gas_wake_tool)
