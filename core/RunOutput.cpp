@@ -145,8 +145,13 @@ RunOutput::RunOutput(const fs::path& dir, const Grid& grid, const ResumePoint& a
     m_parcel_times.truncate(at.parcels);
     if (at.parcels > 0) m_snapshot_times = h5::readFrames(root, "parcels/time", 0, at.parcels).data;
     for (hsize_t k = 0; k < at.parcels; ++k) {
-      const std::string xy = fmt::format("parcels/frame_{}/xy", k);  // absent in runs written before it
-      m_snapshot_points.push_back(h5::exists(root, xy) ? h5::Appendable::open(root, xy).frames() : 0);
+      // The point rows: xyz in a run with z, xy without, none in runs written before them.
+      const std::string frame = fmt::format("parcels/frame_{}/", k);
+      std::uint64_t points = 0;
+      for (const char* rows : {"xyz", "xy"}) {
+        if (points == 0 && h5::exists(root, frame + rows)) points = h5::Appendable::open(root, frame + rows).frames();
+      }
+      m_snapshot_points.push_back(points);
     }
     // Snapshots after the checkpoint, and those planned but not reached, go: the run
     // plans the ones still to come again.
@@ -308,7 +313,7 @@ void RunOutput::createSnapshotGroups() {
     auto g = h5::group(root, fmt::format("parcels/frame_{}", m_snapshot_groups));
     h5::setAttribute(g.id(), "time", m_planned_times[m_snapshot_groups - m_plan_first]);
     for (const auto& c : m_parcel_columns) h5::Appendable(g.id(), c.name, {}, c.units);
-    if (snapshotsHavePositions()) h5::Appendable(g.id(), "xy", {2}, "m");
+    if (snapshotsHavePositions()) h5::Appendable(g.id(), pointsName(), {pointDimensions()}, "m");
   }
 }
 
@@ -398,15 +403,17 @@ void RunOutput::appendParcels(double time, const std::vector<ParcelColumn>& colu
   requirePlanned(time, columns);
   const ParcelColumn* x = column(columns, "x");
   const ParcelColumn* y = column(columns, "y");
-  const bool drawn = x && y;                                                        // positions for run.xmf
-  std::uint64_t bytes = sizeof(double) + (drawn ? 3 * x->values.size_bytes() : 0);  // time, xy, point numbers
+  const ParcelColumn* z = column(columns, "z");
+  const bool drawn = x && y;  // positions for run.xmf
+  // time, the point rows, point numbers
+  std::uint64_t bytes = sizeof(double) + (drawn ? (pointDimensions() + 1) * x->values.size_bytes() : 0);
   for (const auto& c : columns) bytes += c.values.size_bytes();
   room(bytes);
   guarded([&] {
     makeRoomForSnapshot();
     const std::string group = fmt::format("parcels/frame_{}", m_parcel_frames);
     for (const auto& c : columns) h5::Appendable::open(m_file->id(), group + "/" + c.name).append(c.values);
-    if (drawn) writePoints(group, x->values, y->values);
+    if (drawn) writePoints(group, x->values, y->values, z ? z->values : std::span<const double>());
     // A reader takes /parcels/time as the list of complete snapshots, so the columns reach
     // the disk before the time that announces them.
     flushFile();
@@ -431,16 +438,27 @@ bool RunOutput::snapshotsHavePositions() const {
   return has("x") && has("y");
 }
 
-void RunOutput::writePoints(const std::string& group, std::span<const double> x, std::span<const double> y) {
+hsize_t RunOutput::pointDimensions() const {
+  const bool z = std::any_of(m_parcel_columns.begin(), m_parcel_columns.end(),
+                             [](const ColumnSpec& c) { return c.name == "z"; });
+  return z ? 3 : 2;
+}
+
+const char* RunOutput::pointsName() const { return pointDimensions() == 3 ? "xyz" : "xy"; }
+
+void RunOutput::writePoints(const std::string& group, std::span<const double> x, std::span<const double> y,
+                            std::span<const double> z) {
   // ParaView 5.11's Xdmf3 reader crashes on positions given as separate x and y (XDMF's X_Y
-  // geometry), so they are stored once more as rows (x, y), and point numbers 0..n-1 name
-  // each point as one vertex.
-  std::vector<double> xy(2 * x.size());
+  // geometry), so they are stored once more as rows (x, y[, z]), and point numbers 0..n-1
+  // name each point as one vertex.
+  const std::size_t dims = pointDimensions();
+  std::vector<double> rows(dims * x.size());
   for (std::size_t k = 0; k < x.size(); ++k) {
-    xy[2 * k] = x[k];
-    xy[2 * k + 1] = y[k];
+    rows[dims * k] = x[k];
+    rows[dims * k + 1] = y[k];
+    if (dims == 3) rows[dims * k + 2] = z[k];
   }
-  h5::Appendable::open(m_file->id(), group + "/xy").append(xy);
+  h5::Appendable::open(m_file->id(), group + "/" + pointsName()).append(rows);
   h5::Appendable index = h5::Appendable::open(m_file->id(), POINT_INDEX);
   std::vector<double> more;
   for (std::size_t k = index.frames(); k < x.size(); ++k) more.push_back(static_cast<double>(k));
@@ -587,11 +605,11 @@ std::string RunOutput::parcelsXdmf(const std::string& h5_name) const {
         "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"{2}\" Type=\"HyperSlab\">\n"
         "      <DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 {2}</DataItem>\n"
         " {3}     </DataItem>\n    </Topology>\n"
-        "    <Geometry GeometryType=\"XY\">\n{4}    </Geometry>\n",
+        "    <Geometry GeometryType=\"{5}\">\n{4}    </Geometry>\n",
         k, m_snapshot_times[k], n, item(largest, "", POINT_INDEX),
-        item(n, fmt::format("{} 2", n), frame + "xy"));
+        item(n, fmt::format("{} {}", n, pointDimensions()), frame + pointsName()), pointDimensions() == 3 ? "XYZ" : "XY");
     for (const auto& c : m_parcel_columns) {
-      if (!c.per_parcel || c.name == "x" || c.name == "y") continue;
+      if (!c.per_parcel || c.name == "x" || c.name == "y" || (c.name == "z" && pointDimensions() == 3)) continue;
       xml += fmt::format(
           "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n{}    </Attribute>\n",
           c.name, item(n, "", frame + c.name));

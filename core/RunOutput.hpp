@@ -175,8 +175,13 @@ class RunOutput {
   static const ParcelColumn* column(const std::vector<ParcelColumn>& columns, const std::string& name);
   /// True if the planned snapshots have columns x and y: their parcels are drawn in run.xmf.
   bool snapshotsHavePositions() const;
+  /// 3 when the snapshots have a z column (parcels in a slab), else 2: the components of the
+  /// point rows run.xmf draws, stored as frame_k/xyz or frame_k/xy.
+  hsize_t pointDimensions() const;
+  const char* pointsName() const;
   /// A snapshot's positions as rows (x, y) and the point numbers they need, for run.xmf.
-  void writePoints(const std::string& group, std::span<const double> x, std::span<const double> y);
+  void writePoints(const std::string& group, std::span<const double> x, std::span<const double> y,
+                   std::span<const double> z);
   /// The temporal collection of field frames of run.xmf.
   std::string fieldsXdmf(const std::string& h5_name) const;
   /// The temporal collection of parcel snapshots of run.xmf (points with their columns).

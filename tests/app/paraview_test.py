@@ -3,7 +3,7 @@
 run (the DEM small riser, 50 ms) opened in ParaView with its default reader for .xmf, as a user
 does (tests/app/paraview_view.py, under pvpython, in an Xvfb of its own when there is no display).
 
-At the last time step ParaView must give all 16 cell fields and the last parcel snapshot (its
+At the last time step ParaView must give every cell field of run.h5 and the last parcel snapshot (its
 points at (x, y, 0) and its six per-parcel arrays) with the same values and ranges as run.h5,
 and a PNG of the solids fraction that is not blank: the riser's part of the picture has many
 colours, not one.
@@ -24,7 +24,6 @@ import numpy as np
 
 CASES = [("DSMC quickstart", "inputs/quickstart.yaml", "0.2"),
          ("DEM small riser", "inputs/dem_small_riser.yaml", "0.05")]
-FIELDS = 16
 PARCEL_ARRAYS = ["u", "v", "w", "diameter", "id", "agglomerate"]
 
 
@@ -81,7 +80,8 @@ def check_arrays(seen, run_h5):
         frames, snapshots = f["fields/time"][()], f["parcels/time"][()]
         assert float(seen["time"]) == frames[-1] == snapshots[-1], "the last time step is not the run's last"
         fields = [k for k in seen if k.startswith("field/")]
-        assert len(fields) == FIELDS and len(f["fields"]) == FIELDS + 1, f"ParaView read {len(fields)} fields"
+        # Every cell field of run.h5 (all but fields/time) reaches ParaView.
+        assert len(fields) == len(f["fields"]) - 1, f"ParaView read {len(fields)} of {len(f['fields']) - 1} fields"
         for key in fields:
             same(key, seen[key], f["fields"][key[6:]][-1].ravel())
         frame = f[f"parcels/frame_{len(snapshots) - 1}"]
@@ -89,7 +89,7 @@ def check_arrays(seen, run_h5):
         assert int(seen["parcel_cells"]) == len(points) == len(frame["x"]), "one vertex per parcel"
         same("parcel x", points[:, 0], frame["x"][()])
         same("parcel y", points[:, 1], frame["y"][()])
-        assert not points[:, 2].any(), "parcels off the x-y plane"
+        same("parcel z", points[:, 2], frame["z"][()])
         for name in PARCEL_ARRAYS:
             same("parcel " + name, seen["parcel/" + name], frame[name][()])
         print(f"  {len(fields)} fields of {int(seen['cells'])} cells and {len(points)} parcels equal run.h5's at "

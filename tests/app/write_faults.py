@@ -138,9 +138,15 @@ class Faults:
         print("file-size limit on run.h5: stopped as failed, run.h5 complete, continued bit-identically")
 
     def disk_full(self):
-        r, copy = self.in_small_disk("1500k", "disk_full", OUTPUT_FULL)
+        # Field frames every 1 ms and checkpoints every 10 ms: run.h5 grows 70-90 kB per ms
+        # (0.79 MB at 10 ms, 1.41 MB at 20 ms), the checkpoint is 0.14 MB at 10 ms and 0.26 MB
+        # at 20 ms, and run.h5 reserves room ahead of its writes. Measured: a disk of 1300k fills
+        # at the first checkpoint, 2200k at the second; 1600k and 1900k fill in a write of
+        # run.h5 between them, so 1750k sits in the middle of that window.
+        args = OUTPUT_FULL + ["--set", "run.checkpoint_interval=10ms", "--set", "run.sample_interval=1ms"]
+        r, copy = self.in_small_disk("1750k", "disk_full", args)
         self.stopped_cleanly(r, copy, os.path.join(self.mount, "run"), "run.h5.partial", "No space left on device",
-                             OUTPUT_FULL)
+                             args)
         print("disk full on run.h5: stopped as failed, run.h5 complete, continued bit-identically")
 
     def disk_full_at_checkpoint(self):
