@@ -26,7 +26,7 @@ SolverParams SolverParams::fromYaml(const core::Node& s) {
   p.max_nonconverged_fraction =
       s.number("max_nonconverged_fraction", p.max_nonconverged_fraction, core::Range::closed(0.0, 1.0),
                "stop the run when more than this fraction of its gas steps (counted from the 100th) ended at "
-               "max_iterations without converging; 1 never stops");
+               "max_iterations without converging; 1 never stops, and lifts the gas Courant bound (steady marching)");
   p.convection = conv == "upwind" ? Convection::Upwind
                  : conv == "central" ? Convection::Central
                  : conv == "minmod"  ? Convection::Minmod

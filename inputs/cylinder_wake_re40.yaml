@@ -15,7 +15,7 @@
 # Run: build/app/riser run inputs/cylinder_wake_re40.yaml --out runs/cylinder_wake_re40
 
 run:
-  end_time: 0.5333 s        # 80 D/U: C_D steady to 1e-4 after 60 D/U (docs/gas.md sec. 8.7)
+  end_time: 0.533 s         # 533 gas steps, 80 D/U: C_D steady to 1e-4 after 60 D/U (docs/gas.md sec. 8.7)
   seed: 1                   # no random numbers are drawn (no particles)
   series_interval: 10 ms    # the obstacle force, 53 samples
   sample_interval: 0.1 s    # cell fields, 6 frames

@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Parcel counts beyond memory (and a 1e300 s run beyond the step counter).
         Bad{{"particles.inlet.mass_flux=1e20"},
             {"particles.inlet.mass_flux", "parcels per particle step", "<= 1e+09"}},
-        Bad{{"particles.initial.solids_fraction=0.5", "geometry.depth=1 mm"},
+        Bad{{"particles.initial.solids_fraction=0.5", "geometry.depth=1 mm", "agglomeration.tracking.break_separation=0"},
             {"particles.initial.solids_fraction", "parcels; allowed: <= 1e+09"}},
         Bad{{"run.end_time=1e300"}, {"run.end_time", "gas steps", "<= 2^53"}},
         // A profile above the domain.

@@ -240,7 +240,7 @@ TEST(Cli, SummaryLogAndRunFileCountNewBondsApartFromReCollisions) {
   }
   const auto off =
       runRiser("run " + TINY + " --out " + dir.string() +
-               " --overwrite --no-post --set run.end_time=4ms --set agglomeration.tracking.enabled=false");
+               " --overwrite --no-post --set run.end_time=4ms --set agglomeration.tracking.enabled=false --set run.parcel_snapshot_interval=2ms");
   ASSERT_EQ(off.status, 0) << off.output;
   const auto k = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   EXPECT_FALSE(k["bonds_counted"].get<bool>());
@@ -424,7 +424,7 @@ TEST(Cli, RestartIsBitIdenticalToAnUninterruptedRun) {
 TEST(Cli, SlabRestartIsBitIdenticalToAnUninterruptedRun) {
   const std::string sets =
       " --overwrite --no-post --set geometry.depth=6um --set agglomeration.tracking.break_separation=0"
-      " --set \"collision.subcells=[2, 2, 3]\"";
+      " --set \"collision.subcells=[2, 2, 3]\" --set run.parcel_snapshot_interval=2ms";
   const fs::path full = fs::temp_directory_path() / "riser_slab_restart_full";
   const fs::path part = fs::temp_directory_path() / "riser_slab_restart_part";
   ASSERT_EQ(runRiser("run " + TINY + " --out " + full.string() + sets).status, 0);
@@ -509,7 +509,7 @@ TEST(Cli, RestartRejectsAChangedBondTracking) {
     const std::string other = std::string(enabled) == "true" ? "false" : "true";
     ASSERT_EQ(
         runRiser("run " + TINY + " --out " + dir.string() + " --overwrite --no-post --set run.end_time=4ms" +
-                 " --set agglomeration.tracking.enabled=" + enabled)
+                 " --set agglomeration.tracking.enabled=" + enabled + " --set run.parcel_snapshot_interval=2ms")
             .status,
         0);
     const auto r =

@@ -88,7 +88,7 @@ TEST(Cli, ASecondRunOfTheSameDirectoryIsRefusedAndAKilledOneBlocksNothing) {
   killAndReap(first);
   EXPECT_TRUE(fs::exists(dir / "run.lock"));
   const auto next = runRiserCaptured("run " + TINY + " --out " + dir.string() +
-                                     " --overwrite --no-post --set run.end_time=4ms");
+                                     " --overwrite --no-post --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms");
   EXPECT_EQ(next.status, 0) << next.output;
 }
 
@@ -124,7 +124,7 @@ TEST(Sweep, ASecondSweepOfTheSameDirectoryIsRefusedAndAKilledOneBlocksNothing) {
   // Killed, the sweep's lock goes with it; its running case stops (SIGTERM from the sweep's
   // death) and a new sweep waits for it before taking the case over.
   killAndReap(first);
-  const auto next = runRiserCaptured("sweep " + sweep + " -j 1 --set run.end_time=4ms");
+  const auto next = runRiserCaptured("sweep " + sweep + " -j 1 --set run.end_time=4ms --set run.parcel_snapshot_interval=2ms");
   EXPECT_EQ(next.status, 0) << next.output;
   const auto cases = nlohmann::json::parse(slurp(manifest))["cases"];
   for (const auto& c : cases) EXPECT_EQ(c["state"], "done") << c.dump();

@@ -103,7 +103,7 @@ std::uint64_t middleOfData(const fs::path& path, const std::string& name) {
 }
 
 /// The case of these tests: the tiny riser to 6 ms.
-app::Case tinyCase() { return app::Case::load(TINY, {"run.end_time=6ms"}); }
+app::Case tinyCase() { return app::Case::load(TINY, {"run.end_time=6ms", "run.parcel_snapshot_interval=2ms"}); }
 
 /// A tiny riser run to 6 ms by this code, with its checkpoint.
 struct Checkpointed {
@@ -209,7 +209,7 @@ TEST(Checkpoint, ATruncatedCheckpointIsRefused) {
 TEST(Cli, RestartFromADamagedCheckpointExitsTwoAndLeavesTheRun) {
   const fs::path dir = fs::temp_directory_path() / "riser_restart_damaged";
   fs::remove_all(dir);
-  ASSERT_EQ(test::runRiser("run " + TINY + " --out " + dir.string() + " --no-post --set run.end_time=6ms"),
+  ASSERT_EQ(test::runRiser("run " + TINY + " --out " + dir.string() + " --no-post --set run.end_time=6ms --set run.parcel_snapshot_interval=2ms"),
             0);
   const fs::path checkpoint = dir / "checkpoint.h5";
   const std::vector<char> original = bytesOf(checkpoint), run_h5 = bytesOf(dir / "run.h5");
@@ -247,7 +247,7 @@ TEST(Cli, RestartFromADamagedCheckpointExitsTwoAndLeavesTheRun) {
 TEST(Cli, PostOfATruncatedRunOrOfANewerFormatExitsTwo) {
   const fs::path dir = fs::temp_directory_path() / "riser_post_damaged";
   fs::remove_all(dir);
-  ASSERT_EQ(test::runRiser("run " + TINY + " --out " + dir.string() + " --no-post --set run.end_time=6ms"),
+  ASSERT_EQ(test::runRiser("run " + TINY + " --out " + dir.string() + " --no-post --set run.end_time=6ms --set run.parcel_snapshot_interval=2ms"),
             0);
   const fs::path run_h5 = dir / "run.h5";
   const std::vector<char> original = bytesOf(run_h5);
