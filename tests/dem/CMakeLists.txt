@@ -15,3 +15,5 @@ target_link_libraries(dem_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest G
 # 413 s measured at load 7-12 on 2 cores, so the limit leaves room for a loaded machine.
 add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
 set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
+
+riser_skip_in_sanitizer_build(dem_long_tests dem_verify)
