@@ -69,14 +69,8 @@ Case Case::fromConfig(core::Config config, const std::string& source) {
 
   // Checks across sections.
   c.substeps();
-  // Parcels do not yet see obstacles (no contacts, no exclusion from solid cells; issue #22),
-  // so they would cross a body unseen: refuse particles in such a domain.
-  const bool has_particles = (c.particles.inlet.enabled && c.particles.inlet.realRate(1.0, 1.0) > 0.0) ||
-                             c.particles.initial.solids_fraction > 0.0;
-  if (!c.grid.obstacles.empty() && has_particles) {
-    root.child("geometry").fail("obstacles", "particles do not collide with obstacles yet: a run with obstacles "
-                                             "takes no particle inlet and no initial particles");
-  }
+  // Particles rebound off geometry.obstacles on both paths (particles/ObstacleContacts.hpp,
+  // dem/ObstacleContact.hpp; issue #22), so obstacles and particles may be combined.
   // Every gas model steps in gas.time_step, and the run samples at whole gas steps.
   if (c.gas.time_step > c.run.sample_interval) {
     root.child("run").fail("sample_interval", "must not be shorter than gas.time_step");

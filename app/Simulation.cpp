@@ -34,6 +34,7 @@ std::vector<double> snapshotTimes(long first, long last, long every, double dt) 
 /// them (particles::CollisionCounts::bonds_counted).
 constexpr const char* NEW_BONDS = "new_bond_collisions";
 constexpr const char* RECOLLISIONS = "bonded_recollisions";
+constexpr const char* OBSTACLE_CONTACTS = "obstacle_contacts";  // particle contacts with geometry.obstacles
 
 /// The columns of a parcel snapshot (docs/output-format.md), as writeParcels() fills them.
 const std::vector<core::ColumnSpec> PARCEL_COLUMNS{
@@ -140,6 +141,8 @@ void Simulation::declareOutputs(core::RunOutput& out) const {
     out.addSeries(obstacleSeries(k, 'x'), "N");
     out.addSeries(obstacleSeries(k, 'y'), "N");
   }
+  // Particle contacts with the bodies since the start (seed 002 counts them on its cylinder).
+  if (!m_grid.obstacles.empty()) out.addSeries(OBSTACLE_CONTACTS, "count");
   for (const auto& [name, units] :
        std::vector<std::pair<std::string, std::string>>{{"solids_fraction", "1"},
                                                         {"gas_velocity_x", "m/s"},
@@ -197,6 +200,7 @@ void Simulation::writeSeries(core::RunOutput& out) {
     values[NEW_BONDS] = static_cast<double>(c.total_new_bonds);
     values[RECOLLISIONS] = static_cast<double>(c.total_bonded_recollisions);
   }
+  if (!m_grid.obstacles.empty()) values[OBSTACLE_CONTACTS] = static_cast<double>(c.total_obstacle_contacts);
   const std::vector<Eigen::Vector2d> forces = m_gas->obstacleForces();
   for (std::size_t k = 0; k < forces.size(); ++k) {
     values[obstacleSeries(k, 'x')] = forces[k].x();

@@ -38,6 +38,8 @@ struct Config::State {
     if (records.emplace(path, r).second) order.push_back(path);
     else records[path] = std::move(r);
   }
+  /// A required key read through an accessor with a default: no default in the reference.
+  void markRequired(const std::string& path) { records[path].def.clear(); }
 };
 
 namespace {
@@ -266,10 +268,25 @@ std::string Config::resolvedYaml() const {
     t->leaf = &m_state->records.at(path);
   }
   std::string out;
+  // A list of sections (Node::items: paths "key.0", "key.1", ...) is printed as a YAML
+  // sequence, so that the resolved configuration reads back as the input did (a restart).
+  const auto isList = [](const Tree& t) {
+    return !t.leaf && !t.children.empty() && std::all_of(t.children.begin(), t.children.end(), [](const auto& c) {
+      return !c.first.empty() && std::all_of(c.first.begin(), c.first.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    });
+  };
   auto emit = [&](auto&& self, const Tree& t, int depth) -> void {
     for (const auto& [name, child] : t.children) {
       out += std::string(2 * depth, ' ') + name + ":";
-      if (child.leaf) {
+      if (isList(child)) {
+        out += "\n";
+        for (const auto& item : child.children) {
+          const std::size_t start = out.size();
+          self(self, item.second, depth + 2);
+          // The item's first key carries the dash: "    key:" -> "  - key:" (same width).
+          if (out.size() > start) out.replace(start, 2 * (depth + 2), std::string(2 * (depth + 1), ' ') + "- ");
+        }
+      } else if (child.leaf) {
         out += " " + child.leaf->value;
         std::string note = child.leaf->unit;
         if (child.leaf->def.empty() == false && child.leaf->def == child.leaf->value) {
@@ -509,6 +526,18 @@ std::vector<double> Node::quantities(std::string_view key, std::string_view unit
     return fmt::format("[{}]", fmt::join(parts, ", "));
   };
   m_state->record(full, {listText(v), std::string(unit), listText(def), range.describe(), std::string(doc)});
+  return v;
+}
+
+std::vector<double> Node::requiredQuantities(std::string_view key, std::string_view unit, Range range,
+                                             std::string_view doc) const {
+  const YAML::Node n = lookup(m_state->doc, join(m_path, key));
+  if (!n.IsDefined() || n.IsNull()) {
+    fail(key, fmt::format("required key is missing (a list in {}{})", unit.empty() ? "1" : std::string(unit),
+                          doc.empty() ? "" : ": " + std::string(doc)));
+  }
+  std::vector<double> v = quantities(key, unit, {}, range, doc);
+  m_state->markRequired(join(m_path, key));  // the reference shows "required", not the empty default
   return v;
 }
 

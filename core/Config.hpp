@@ -113,6 +113,9 @@ class Node {
   std::vector<double> quantities(std::string_view key, std::string_view unit,
                                  const std::vector<double>& def, Range range = {},
                                  std::string_view doc = {}) const;
+  /// A required list of quantities: a missing key is an error, and the reference says "required".
+  std::vector<double> requiredQuantities(std::string_view key, std::string_view unit, Range range = {},
+                                         std::string_view doc = {}) const;
 
   /// A list of scalars as written (or a single scalar, read as a list of one), unparsed:
   /// for values that are passed on, such as the axes of a sweep.

@@ -9,12 +9,23 @@
 
 namespace riser::core {
 
-double Obstacle::signedDistance(double px, double py) const {
+SurfaceQuery Obstacle::surface(double px, double py) const {
   const double dx = px - x, dy = py - y;
-  if (shape == ObstacleShape::Circle) return std::hypot(dx, dy) - 0.5 * width;
+  if (shape == ObstacleShape::Circle) {
+    const double rho = std::hypot(dx, dy);
+    if (rho == 0.0) return {-0.5 * width, 1.0, 0.0};
+    return {rho - 0.5 * width, dx / rho, dy / rho};
+  }
   // Box: q = |p − c| − half extents; outside |max(q, 0)|, inside max(q_x, q_y) (Quilez's box SDF).
   const double qx = std::abs(dx) - 0.5 * width, qy = std::abs(dy) - 0.5 * height;
-  return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+  const double sx = dx < 0.0 ? -1.0 : 1.0, sy = dy < 0.0 ? -1.0 : 1.0;
+  if (qx > 0.0 || qy > 0.0) {
+    // Outside: towards the nearest point of a face (one of q_x, q_y > 0) or of a corner (both).
+    const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0), len = std::hypot(ox, oy);
+    return {len, sx * ox / len, sy * oy / len};
+  }
+  // Inside (or on the surface): the nearest face is the one of the larger q.
+  return qx >= qy ? SurfaceQuery{qx, sx, 0.0} : SurfaceQuery{qy, 0.0, sy};
 }
 
 double obstacleDistance(const std::vector<Obstacle>& obstacles, double px, double py, int* nearest) {
@@ -28,16 +39,20 @@ double obstacleDistance(const std::vector<Obstacle>& obstacles, double px, doubl
   return best;
 }
 
+bool overlapsObstacle(const std::vector<Obstacle>& obstacles, double px, double py, double r) {
+  return obstacleDistance(obstacles, px, py) < r;
+}
+
 namespace {
 
 Obstacle readOne(const Node& item) {
   const std::string shape = item.choice("shape", {"circle", "rectangle"}, "circle", "obstacle shape");
-  const std::vector<double> c = item.quantities("centre", "m", {}, {}, "centre [x, y] of the obstacle");
+  const std::vector<double> c = item.requiredQuantities("centre", "m", {}, "centre [x, y] of the obstacle");
   if (c.size() != 2) item.fail("centre", "needs two components [x, y]");
   if (shape == "circle") {
     return Obstacle::circle(c[0], c[1], item.quantity("diameter", "m", Range::positive(), "circle diameter"));
   }
-  const std::vector<double> s = item.quantities("size", "m", {}, Range::positive(), "rectangle extents [along x, along y]");
+  const std::vector<double> s = item.requiredQuantities("size", "m", Range::positive(), "rectangle extents [along x, along y]");
   if (s.size() != 2) item.fail("size", "needs two components [along x, along y]");
   return Obstacle::rectangle(c[0], c[1], s[0], s[1]);
 }

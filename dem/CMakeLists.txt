@@ -8,6 +8,7 @@ add_library(riser_dem
   HertzMindlin.cpp
   DemParams.cpp
   DemStep.cpp
+  ObstacleContact.cpp
   DemPhase.cpp
 )
 target_include_directories(riser_dem PUBLIC ${PROJECT_SOURCE_DIR})

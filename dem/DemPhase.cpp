@@ -94,6 +94,7 @@ void DemPhase::setDrag(double dt) {
 }
 
 bool DemPhase::freeSpot(double x, double y, double d, const std::vector<std::size_t>& near) const {
+  if (core::overlapsObstacle(m_grid.obstacles, x, y, 0.5 * d)) return false;  // never inside a body
   const particles::Parcels& p = m_phase.parcels();
   for (std::size_t k : near) {
     double dx = p.x()[k] - x;
@@ -115,7 +116,8 @@ void DemPhase::inject(double dt_gas) {
   m_deferred = 0;
   if (count == 0) return;
   // Entered at a uniformly distributed moment of the gas step: centres in [0, v_in dt).
-  const double band = std::max(inlet.velocity * dt_gas, 0.0);
+  const double v_in = inlet.entryVelocity(m_sides.bottom.gas_velocity);
+  const double band = std::max(v_in * dt_gas, 0.0);
   const bool walls = !m_sides.periodicX();
   std::vector<std::size_t> near;  // particles a new one could touch (near the inlet plane)
   const particles::Parcels& p = m_phase.parcels();
@@ -131,7 +133,7 @@ void DemPhase::inject(double dt_gas) {
       particles::ParcelState s;
       s.x = x;
       s.y = y;
-      s.v = inlet.velocity;
+      s.v = v_in;
       s.diameter = d;
       s.density = m_params.density;
       near.push_back(m_phase.inject({.state = s}));
@@ -173,7 +175,8 @@ particles::CollisionCounts DemPhase::counters() const {
           c.total_new_bonds + c.total_bonded_recollisions,
           c.total_new_bonds,
           c.total_bonded_recollisions,
-          true};
+          true,
+          c.total_obstacle_collisions};
 }
 
 std::vector<std::int64_t> DemPhase::agglomerateLabels() const {

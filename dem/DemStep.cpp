@@ -60,7 +60,7 @@ DemStepSetup DemStepSetup::fromYaml(const core::Node& root, const core::Grid& gr
   return s;
 }
 
-DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)) {
+DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)), m_obstacles(m_setup.grid.obstacles) {
   if (!m_setup.contact) throw std::invalid_argument("DemStep: no contact law");
   const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY();
   if (px != (m_setup.sides.right.kind == core::BoundaryKind::Periodic) ||
@@ -331,8 +331,8 @@ void DemStep::applyContacts(bool count) {
     const double r_i = 0.5 * d[i];
     m_fx[i] += c.force[0], m_fy[i] += c.force[1], m_fz[i] += c.force[2];
     m_tx[i] += r_i * c.torque[0], m_ty[i] += r_i * c.torque[1], m_tz[i] += r_i * c.torque[2];
-    if (c.b >= WALL_KEY) {
-      if (count && c.fresh) ++m_counters.total_wall_collisions;
+    if (isBoundaryKey(c.b)) {
+      if (count && c.fresh) ++(c.b >= WALL_KEY ? m_counters.total_wall_collisions : m_counters.total_obstacle_collisions);
       continue;
     }
     const std::uint32_t j = c.j;
@@ -440,13 +440,17 @@ void DemStep::wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out
   const core::Boundaries& s = m_setup.sides;
   const core::Grid& g = m_setup.grid;
   const double r = 0.5 * m_parcels.diameter()[i], x = m_parcels.x()[i], y = m_parcels.y()[i];
-  if (s.left.kind == core::BoundaryKind::Wall) wallContact(i, 0, r - x, Vec3(-1, 0, 0), dt, out);
-  if (s.right.kind == core::BoundaryKind::Wall) wallContact(i, 1, r - (g.width - x), Vec3(1, 0, 0), dt, out);
-  if (s.bottom.kind == core::BoundaryKind::Wall) wallContact(i, 2, r - y, Vec3(0, -1, 0), dt, out);
-  if (s.top.kind == core::BoundaryKind::Wall) wallContact(i, 3, r - (g.height - y), Vec3(0, 1, 0), dt, out);
+  if (s.left.kind == core::BoundaryKind::Wall) wallContact(i, WALL_KEY + 0, r - x, Vec3(-1, 0, 0), dt, out);
+  if (s.right.kind == core::BoundaryKind::Wall) wallContact(i, WALL_KEY + 1, r - (g.width - x), Vec3(1, 0, 0), dt, out);
+  if (s.bottom.kind == core::BoundaryKind::Wall) wallContact(i, WALL_KEY + 2, r - y, Vec3(0, -1, 0), dt, out);
+  if (s.top.kind == core::BoundaryKind::Wall) wallContact(i, WALL_KEY + 3, r - (g.height - y), Vec3(0, 1, 0), dt, out);
+  for (std::size_t k = 0; k < m_obstacles.size(); ++k) {  // each body is a wall of its own key
+    const ObstacleTouch t = m_obstacles.touch(k, x, y, r);
+    wallContact(i, OBSTACLE_KEY + k, t.overlap, t.normal, dt, out);
+  }
 }
 
-void DemStep::wallContact(std::uint32_t i, int side, double overlap, const Vec3& n, double dt,
+void DemStep::wallContact(std::uint32_t i, std::uint64_t key_b, double overlap, const Vec3& n, double dt,
                            std::vector<Contact>& out) const {
   // A wall is a sphere of infinite mass and radius at rest: m* = m, R* = R.
   const double r = 0.5 * m_parcels.diameter()[i];
@@ -455,7 +459,6 @@ void DemStep::wallContact(std::uint32_t i, int side, double overlap, const Vec3&
   const agglomeration::PairGeometry geom{r, 1.0e30};
   const bool cohesive = m_setup.wall_cohesion && m_setup.cohesion;
   const double reach = cohesive ? m_setup.cohesion->maxSeparation(geom) : 0.0;
-  const std::uint64_t key_b = WALL_KEY + static_cast<std::uint64_t>(side);
   const std::uint64_t id = m_parcels.id()[i];
   if (overlap <= std::min(-reach, m_setup.contact->breakOverlap(pair))) return;  // out of reach
   const Contact* prev = previous(id, key_b);
@@ -497,7 +500,7 @@ void DemStep::touchingForce(Contact& c, const Contact* prev, const PairPropertie
 
 std::size_t DemStep::touchingContacts() const {
   return static_cast<std::size_t>(std::count_if(m_contacts.begin(), m_contacts.end(), [](const Contact& c) {
-    return c.touching && c.b < WALL_KEY;
+    return c.touching && !isBoundaryKey(c.b);
   }));
 }
 
@@ -508,7 +511,7 @@ Agglomerates DemStep::agglomerates() const {
   core::UnionFind sets;
   sets.reset(n);
   for (const Contact& c : m_contacts) {
-    if (!c.bonded || c.b >= WALL_KEY || c.i >= n || c.j >= n) continue;
+    if (!c.bonded || isBoundaryKey(c.b) || c.i >= n || c.j >= n) continue;
     sets.unite(c.i, c.j);
   }
   Agglomerates out;
@@ -587,6 +590,7 @@ void DemStep::save(hid_t group) const {
   h5::setCount(counters.id(), "total_new_bonds", m_counters.total_new_bonds);
   h5::setCount(counters.id(), "total_bonded_recollisions", m_counters.total_bonded_recollisions);
   h5::setCount(counters.id(), "total_wall_collisions", m_counters.total_wall_collisions);
+  h5::setCount(counters.id(), "total_obstacle_collisions", m_counters.total_obstacle_collisions);
   h5::setCount(counters.id(), "total_contact_steps", m_counters.total_contact_steps);
   m_balance.save(group);
   h5::setAttribute(group, "time", m_time);
@@ -634,6 +638,10 @@ void DemStep::restore(hid_t group) {
   m_counters.total_new_bonds = h5::countAttribute(counters.id(), "total_new_bonds");
   m_counters.total_bonded_recollisions = h5::countAttribute(counters.id(), "total_bonded_recollisions");
   m_counters.total_wall_collisions = h5::countAttribute(counters.id(), "total_wall_collisions");
+  // Written since obstacles had DEM contacts (issue #22); before, a run had none.
+  m_counters.total_obstacle_collisions = h5::hasAttribute(counters.id(), ".", "total_obstacle_collisions")
+                                             ? h5::countAttribute(counters.id(), "total_obstacle_collisions")
+                                             : 0;
   m_counters.total_contact_steps = h5::countAttribute(counters.id(), "total_contact_steps");
   m_balance = particles::ParcelBalance::restore(group);
   m_time = h5::numberAttribute(group, ".", "time");

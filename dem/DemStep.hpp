@@ -32,6 +32,7 @@
 #include "particles/Parcels.hpp"
 #include "dem/ContactLaw.hpp"
 #include "dem/DemParams.hpp"
+#include "dem/ObstacleContact.hpp"
 
 namespace riser::core {
 class Node;
@@ -76,6 +77,7 @@ struct DemCounters {
   std::uint64_t total_new_bonds = 0;
   std::uint64_t total_bonded_recollisions = 0;
   std::uint64_t total_wall_collisions = 0;
+  std::uint64_t total_obstacle_collisions = 0;  ///< new contacts with geometry.obstacles
   std::uint64_t total_contact_steps = 0;
   void resize(std::size_t cells);
   void reset();  ///< zeroes the per-cell arrays
@@ -89,7 +91,8 @@ struct Agglomerates {
   std::size_t multiplets() const;
 };
 
-/// One persistent contact (or cohesive bond) between particle ids a < b (b >= WALL_KEY: a wall).
+/// One persistent contact (or cohesive bond) between particle ids a < b (b >= OBSTACLE_KEY: a
+/// body of geometry.obstacles, b >= WALL_KEY: a side wall).
 struct Contact {
   std::uint64_t a = 0, b = 0;
   double xi[3] = {0.0, 0.0, 0.0};  ///< tangential spring displacement of a relative to b, m
@@ -164,6 +167,10 @@ class DemStep {
 
   /// Key of the wall on `side` (0 left, 1 right, 2 bottom, 3 top) in Contact::b.
   static constexpr std::uint64_t WALL_KEY = ~std::uint64_t{0} - 3;
+  /// Key of obstacle k in Contact::b: OBSTACLE_KEY + k, below the walls' keys.
+  static constexpr std::uint64_t OBSTACLE_KEY = WALL_KEY - ObstacleContact::MAX_OBSTACLES;
+  /// Whether Contact::b is a wall or a body rather than a particle.
+  static constexpr bool isBoundaryKey(std::uint64_t b) { return b >= OBSTACLE_KEY; }
 
  private:
   void chooseTimeStep();
@@ -176,7 +183,8 @@ class DemStep {
   void cellContacts(int cx, int cy, double dt, std::vector<Contact>& out) const;
   void pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vector<Contact>& out) const;
   void wallContacts(std::uint32_t i, double dt, std::vector<Contact>& out) const;
-  void wallContact(std::uint32_t i, int side, double overlap, const Eigen::Vector3d& n, double dt,
+  /// `key_b`: WALL_KEY + side or OBSTACLE_KEY + body; `n` from the centre into the wall.
+  void wallContact(std::uint32_t i, std::uint64_t key_b, double overlap, const Eigen::Vector3d& n, double dt,
                    std::vector<Contact>& out) const;
   /// Whether a pair at `overlap` touches: it overlaps, or it touched at the last step and has
   /// not yet stretched beyond the law's break overlap (an adhesive neck outlives zero overlap).
@@ -219,6 +227,7 @@ class DemStep {
   bool m_forces_valid = false;
   DemCounters m_counters;
   particles::ParcelBalance m_balance;
+  ObstacleContact m_obstacles;  ///< geometry.obstacles as walls (dem/ObstacleContact.hpp)
 };
 
 }  // namespace riser::dem

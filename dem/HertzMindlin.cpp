@@ -15,7 +15,7 @@ HertzMindlinParams HertzMindlinParams::fromYaml(const core::Node& c) {
   p.restitution = c.number("restitution", p.restitution, core::Range::restitution(), "e_n particle-particle");
   p.wall_restitution = c.number("wall_restitution", p.wall_restitution, core::Range::restitution(), "e_w");
   p.friction = c.number("friction", p.friction, core::Range::nonNegative(), "Coulomb mu particle-particle");
-  p.wall_friction = c.number("wall_friction", p.friction, core::Range::nonNegative(), "Coulomb mu at walls");
+  p.wall_friction = c.number("wall_friction", p.friction, core::Range::nonNegative(), "Coulomb mu at walls and obstacles (default: friction)");
   p.exact_damping = c.choice("damping", {"exact", "seed002"}, "exact",
                              "exact: alpha solved for e; seed002: alpha = sqrt(5) beta (Eq. 14)") == "exact";
   p.surface_energy = c.quantity("surface_energy", "J/m^2", 0.0, core::Range::nonNegative(),

@@ -16,7 +16,7 @@ LinearSpringDashpotParams LinearSpringDashpotParams::fromYaml(const core::Node& 
   p.tangential_restitution = c.number("tangential_restitution", p.tangential_restitution,
                                       core::Range::restitution(), "e_t of a stuck contact");
   p.friction = c.number("friction", p.friction, core::Range::nonNegative(), "Coulomb mu particle-particle");
-  p.wall_friction = c.number("wall_friction", p.friction, core::Range::nonNegative(), "Coulomb mu at walls");
+  p.wall_friction = c.number("wall_friction", p.friction, core::Range::nonNegative(), "Coulomb mu at walls and obstacles (default: friction)");
   p.tangential_stiffness = c.quantity("tangential_stiffness", "N/m", 0.0, core::Range::nonNegative(),
                                       "k_t; 0 = half-period matched to the normal contact");
   return p;

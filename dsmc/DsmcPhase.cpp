@@ -24,7 +24,7 @@ particles::CollisionCounts DsmcPhase::counters() const {
   return {c.collisions,          c.sticking,        c.new_bonds,
           c.bonded_recollisions, c.parcel_steps,    c.total_collisions,
           c.total_sticking,      c.total_new_bonds, c.total_bonded_recollisions,
-          m_tracker != nullptr};
+          m_tracker != nullptr, m_step.obstacleContacts()};
 }
 
 std::vector<std::int64_t> DsmcPhase::agglomerateLabels() const {

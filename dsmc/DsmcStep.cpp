@@ -40,7 +40,8 @@ DsmcStep::DsmcStep(DsmcStepSetup setup)
       m_motion(std::move(m_setup.drag), m_setup.gravity,
                particles::oneLayer(m_setup.grid, m_setup.particles.diameter) ? particles::DepthMotion::Pinned
                                                                               : particles::DepthMotion::Free),
-      m_boundaries(m_setup.grid, m_setup.sides, m_setup.particles) {
+      m_boundaries(m_setup.grid, m_setup.sides, m_setup.particles),
+      m_obstacles(m_setup.grid.obstacles, m_setup.particles.wall_restitution) {
   // A slab of one layer keeps every centre on its mid-plane: layers across it would leave
   // all parcels in one of them and count its volume a fraction of the cell's.
   if (m_setup.collision.subcells_z > 1 && particles::oneLayer(m_setup.grid, m_setup.particles.diameter))
@@ -148,6 +149,7 @@ void DsmcStep::step(const gas::GasFieldView& gas_state, double dt) {
   if (m_bodies) m_bodies->finish(m_parcels, gas, m_motion.drag(), dt, m_exchange, extra);
   lap(m_times.push);
   m_boundaries.apply(m_parcels);
+  m_obstacles.apply(m_parcels);  // after the sides: the bodies lie two cells inside them
   lap(m_times.walls);
   if (m_tracker) {
     for (std::uint64_t id : m_boundaries.removedIds())
@@ -205,6 +207,7 @@ void DsmcStep::save(hid_t group) const {
   m_parcels.save(core::h5::group(group, "parcels").id());
   balance().save(group);
   m_collisions.counters().save(core::h5::group(group, "counters").id());
+  core::h5::setCount(group, "obstacle_contacts", m_obstacles.hits());
 }
 
 void DsmcStep::restore(hid_t group) {
@@ -219,6 +222,10 @@ void DsmcStep::restore(hid_t group) {
                                           wk, w));
     }
   }
+  // A checkpoint from before obstacles had particle contacts (issue #22) had no bodies with parcels.
+  m_obstacles.restoreHits(core::h5::hasAttribute(group, ".", "obstacle_contacts")
+                              ? core::h5::countAttribute(group, "obstacle_contacts")
+                              : 0);
   restore(core::h5::countAttribute(group, "particle_steps"), particles::ParcelBalance::restore(group),
           CollisionCounters::restore(core::h5::openGroup(group, "counters").id(), m_setup.grid.cells()));
 }

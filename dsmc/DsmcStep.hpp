@@ -27,6 +27,7 @@
 #include "dsmc/CohesiveForce.hpp"
 #include "dsmc/CollisionOperator.hpp"
 #include "particles/Parcels.hpp"
+#include "particles/ObstacleContacts.hpp"
 #include "particles/ParticleBoundaries.hpp"
 #include "particles/ParticleMotion.hpp"
 #include "particles/ParticleParams.hpp"
@@ -92,6 +93,8 @@ class DsmcStep {
   CollisionOperator& collisions() { return m_collisions; }
   const particles::ParcelBalance& balance() const { return m_boundaries.balance(); }
   const particles::ParticleBoundaries& boundaries() const { return m_boundaries; }
+  /// Rebounds of parcels off geometry.obstacles since the start of the run (checkpointed).
+  std::uint64_t obstacleContacts() const { return m_obstacles.hits(); }
   const particles::DragExchange& exchange() const { return m_exchange; }
   const particles::ParticleParams& particles() const { return m_setup.particles; }
   const core::Grid& grid() const { return m_setup.grid; }
@@ -142,6 +145,7 @@ class DsmcStep {
   CollisionOperator m_collisions;
   particles::ParticleMotion m_motion;
   particles::ParticleBoundaries m_boundaries;
+  particles::ObstacleContacts m_obstacles;  ///< rebound off geometry.obstacles (side-wall model)
   std::unique_ptr<CohesiveForce> m_cohesive;
   particles::DragExchange m_exchange;
   std::vector<double> m_extra_force;

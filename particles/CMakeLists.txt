@@ -9,6 +9,7 @@ add_library(riser_particles
   ParticleMotion.cpp
   GasSampler.cpp
   ParticleBoundaries.cpp
+  ObstacleContacts.cpp
   Porosity.cpp
   AgglomerateMotion.cpp
   CellStatistics.cpp

@@ -83,7 +83,7 @@ ParticleBoundaries::ParticleBoundaries(const core::Grid& grid, const core::Bound
     // Both forms of the inlet flux, whichever was given (seed 000 Table 1 quotes a number flux).
     spdlog::info("particle inlet: G_s = {:.4g} kg/m^2/s = {:.4g} real particles/s = {:.4g} parcels/s at {:.3g} m/s",
                  particles.inlet.massFlux(area, m), particles.inlet.realRate(area, m), parcelRate(),
-                 particles.inlet.velocity);
+                 particles.inlet.entryVelocity(sides.bottom.gas_velocity));
   }
 }
 
@@ -166,12 +166,15 @@ void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed,
   if (rate <= 0.0) return;
   core::RandomStream rng(seed, core::Stream::Injection, step, 0);
   const auto count = static_cast<std::uint64_t>(rate * dt + rng.uniform());  // mean exactly rate dt
-  const double v_in = m_particles.inlet.velocity;
+  const double v_in = m_particles.inlet.entryVelocity(m_sides.bottom.gas_velocity), r = 0.5 * m_particles.diameter;
   for (std::uint64_t k = 0; k < count; ++k) {
     ParcelState p;
-    p.x = rng.uniform(0.0, m_grid.width);
-    // Entered at a uniformly distributed moment of the step, so the inlet band is uniform.
-    p.y = std::min(v_in * dt * rng.uniform(), 0.999999 * m_grid.dy);
+    // Entered at a uniformly distributed moment of the step, so the inlet band is uniform;
+    // drawn again where the sphere would reach into an obstacle (none draws nothing more).
+    do {
+      p.x = rng.uniform(0.0, m_grid.width);
+      p.y = std::min(v_in * dt * rng.uniform(), 0.999999 * m_grid.dy);
+    } while (core::overlapsObstacle(m_grid.obstacles, p.x, p.y, r));
     p.z = drawZ(rng);
     p.v = v_in;
     p.diameter = m_particles.diameter;
@@ -192,8 +195,11 @@ void ParticleBoundaries::placeInitial(Parcels& parcels, std::uint64_t seed) {
   parcels.reserve(parcels.size() + count);
   for (std::uint64_t k = 0; k < count; ++k) {
     ParcelState p;
-    p.x = rng.uniform(0.0, m_grid.width);
-    p.y = rng.uniform(0.0, m_grid.height);
+    // Uniform over the gas volume: positions where the sphere reaches into an obstacle are drawn again.
+    do {
+      p.x = rng.uniform(0.0, m_grid.width);
+      p.y = rng.uniform(0.0, m_grid.height);
+    } while (core::overlapsObstacle(m_grid.obstacles, p.x, p.y, 0.5 * m_particles.diameter));
     p.u = init.velocity_x + sd * rng.normal();
     p.v = init.velocity_y + sd * rng.normal();
     p.w = sd * rng.normal();

@@ -19,7 +19,13 @@ InletParams readInlet(const core::Node& node) {
     in.number_flux = node.quantity("number_flux", "1/s", core::Range::nonNegative(),
                                    "real particles entering per second through the whole inlet, width x depth (seed 000 Table 1: 1e6)");
   }
-  in.velocity = node.quantity("velocity", "m/s", core::Range::nonNegative(), "vertical velocity of entering parcels");
+  in.with_gas_velocity = node.flag("with_gas_velocity", false,
+                                   "entering parcels take the inlet's gas velocity (boundaries.bottom.gas_velocity; "
+                                   "seed 002: the local fluid velocity) instead of `velocity`");
+  if (in.with_gas_velocity && node.has("velocity"))
+    node.fail("velocity", "give either velocity or with_gas_velocity: true, not both");
+  if (!in.with_gas_velocity)
+    in.velocity = node.quantity("velocity", "m/s", core::Range::nonNegative(), "vertical velocity of entering parcels");
   return in;
 }
 

@@ -17,6 +17,13 @@ struct InletParams {
   double mass_flux = 0.0;    ///< G_s, kg/m^2/s over the inlet cross-section width x depth
   double number_flux = 0.0;  ///< real particles entering per second (seed 000 Table 1: 1e6)
   double velocity = 0.0;     ///< vertical velocity of entering parcels, m/s
+  /// Enter with the gas velocity of the inlet (seed 002: "the local fluid velocity"); the
+  /// inlet's gas is uniform, so that is boundaries.bottom.gas_velocity (superficial, which is
+  /// the interstitial velocity at the dilute inlet to eps_s, below 1e-5 in seed 002).
+  bool with_gas_velocity = false;
+
+  /// Vertical velocity of entering parcels at an inlet of superficial gas velocity `inlet_gas_velocity`, m/s.
+  double entryVelocity(double inlet_gas_velocity) const { return with_gas_velocity ? inlet_gas_velocity : velocity; }
 
   /// Real particles per second through an inlet of `area` (m^2) for particles of `mass` (kg).
   double realRate(double area, double mass) const { return by_mass ? mass_flux * area / mass : number_flux; }

@@ -37,6 +37,9 @@ struct CollisionCounts {
   /// Whether the path knows the bonds, so that new bonds and re-collisions are counted apart
   /// (DSMC: agglomeration.tracking.enabled; DEM: always, from its contact list).
   bool bonds_counted = false;
+  /// Contacts of particles with geometry.obstacles since the start (DSMC: rebounds; DEM: new
+  /// touching contacts), never reset.
+  std::uint64_t total_obstacle_contacts = 0;
 };
 
 class ParticlePhase {

@@ -31,6 +31,7 @@ VARIANTS = [
     ("inputs/cylinder_wake_re40.yaml", []),
     ("inputs/cylinder_wake_re40.yaml",
      ["geometry.obstacles=[{shape: rectangle, centre: [30.1 mm, 40 mm], size: [2 mm, 1 mm]}]"]),
+    ("inputs/cylinder_wake.yaml", []),  # DEM: hertz_mindlin with JKR, the Rayleigh step, the inlet at the gas velocity
 ]
 
 HEADER = """# Input reference

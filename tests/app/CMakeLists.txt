@@ -28,7 +28,7 @@ file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 set(input_overrides_cylinder_wake_re40 --set gas.time_step=1e-4)
 foreach(input ${input_files})
   get_filename_component(name ${input} NAME_WE)
-  if(name MATCHES "^sweep_")
+  if(name MATCHES "^sweep_|_sweep$")
     add_test(NAME input_${name} COMMAND riser sweep ${input} --dry-run)
   else()
     add_test(NAME input_${name}
@@ -79,3 +79,13 @@ target_compile_definitions(app_tracer_tests PRIVATE RISER_BINARY="$<TARGET_FILE:
 add_dependencies(app_tracer_tests riser)
 add_test(NAME TracerChannel.WallColumnsKeepTheInletConcentration COMMAND app_tracer_tests)
 set_tests_properties(TracerChannel.WallColumnsKeepTheInletConcentration PROPERTIES LABELS "app;long" TIMEOUT 1200 ENVIRONMENT "${RISER_TEST_ENV}")
+
+# Seed 002's cylinder channel, reduced (issue #22): particle balance, cylinder contacts, eta,
+# both paths, and the bit-identical restart with obstacles (CliTest-style, through the binary).
+riser_add_test(app_cylinder_wake_tests
+  SOURCES CylinderWakeTest.cpp
+  LIBS riser_app
+  LABELS app
+  TIMEOUT 600)
+target_compile_definitions(app_cylinder_wake_tests PRIVATE RISER_BINARY="$<TARGET_FILE:riser>")
+add_dependencies(app_cylinder_wake_tests riser)

@@ -88,9 +88,12 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"collision.subcells=[2, 2, 3]"}, {"collision.subcells", "one layer"}},
         Bad{{"collision.subcells=[2, 2, 3, 1]"}, {"collision.subcells", "[sx, sy, sz]"}},
         Bad{{"boundaries.front_back.type=open"}, {"boundaries.front_back.type", "wall, periodic"}},
-        // Issue #22: parcels have no contacts with obstacles yet, so they may not meet one.
-        Bad{{"geometry.obstacles=[{shape: circle, centre: [5 mm, 20 mm], diameter: 2 mm}]"},
-            {"geometry.obstacles", "do not collide with obstacles"}}),
+        // Issue #22: an obstacle's centre is required (the reference said optional), and the
+        // inlet takes either a velocity or the gas's.
+        Bad{{"geometry.obstacles=[{shape: circle, diameter: 2 mm}]"},
+            {"geometry.obstacles.0.centre", "required key is missing"}},
+        Bad{{"particles.inlet.with_gas_velocity=true"},
+            {"particles.inlet.velocity", "either velocity or with_gas_velocity"}}),
     [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
       std::string name;
       for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';

@@ -1,7 +1,7 @@
 # dem tests: contact mechanics (two-particle), cohesion (critical sticking velocity),
 # homogeneous cooling (Haff) and counters. Fast set under label dem.
 riser_add_test(dem_tests
-  SOURCES test_contact.cpp test_cohesion.cpp test_cooling.cpp test_jkr.cpp test_threads.cpp test_dem_vs_dsmc.cpp
+  SOURCES test_contact.cpp test_cohesion.cpp test_cooling.cpp test_jkr.cpp test_threads.cpp test_dem_vs_dsmc.cpp test_obstacle.cpp
   LIBS riser_dem riser_dsmc
   LABELS dem TIMEOUT 300)
 # Data behind docs/figures/dem_*.png (scripts/dem_plots.py).
