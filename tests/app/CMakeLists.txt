@@ -28,7 +28,7 @@ file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 set(input_overrides_cylinder_wake_re40 --set gas.time_step=1e-4)
 foreach(input ${input_files})
   get_filename_component(name ${input} NAME_WE)
-  if(name MATCHES "^sweep_|_sweep$")
+  if(name MATCHES "^sweep_")
     add_test(NAME input_${name} COMMAND riser sweep ${input} --dry-run)
   else()
     add_test(NAME input_${name}

@@ -4,9 +4,9 @@
 # The three studies share the base case (20 um, 2500, 0.1), so 4 + 3 + 2 = 9 distinct cases.
 # The DEM step follows each case's diameter (Rayleigh rule, docs/dem.md): the 2 um case takes
 # ~10x the DEM steps of the 20 um one. Expect hours per case (inputs/cylinder_wake.yaml).
-#   riser sweep inputs/cylinder_wake_sweep.yaml -j 2
+#   riser sweep inputs/sweep_cylinder_wake.yaml -j 2
 # A quick look (coarse grid, 2 ms, fewer particles; minutes per case):
-#   riser sweep inputs/cylinder_wake_sweep.yaml -j 2 --out runs/cylinder_wake_quick \
+#   riser sweep inputs/sweep_cylinder_wake.yaml -j 2 --out runs/cylinder_wake_quick \
 #     --set run.end_time=2ms --set particles.inlet.number_flux=1e6
 base: cylinder_wake.yaml
 output: runs/cylinder_wake_sweep
