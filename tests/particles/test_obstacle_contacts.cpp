@@ -146,7 +146,10 @@ TEST(ObstacleContacts, NoParcelIsPlacedInjectedOrLeftInsideABody) {
     ASSERT_EQ(inside(), 0u) << "step " << step;
   }
   EXPECT_EQ(parcels.size(), 20000u);
-  EXPECT_GT(contacts.hits(), 1000u);  // the bodies were hit (about 2e4 expected from the flux)
+  // The bodies were hit: a 2D Maxwellian gas of density n and mean speed <|v|> = 5 sqrt(pi/2)
+  // m/s hits a unit of perimeter n <|v|>/pi times a second, i.e. 2.3e3 times on the 14.3 mm of
+  // both perimeters (at r from the surfaces) in 400 us (2474 measured); more than 1000 asserted.
+  EXPECT_GT(contacts.hits(), 1000u);
   RecordProperty("hits", std::to_string(contacts.hits()));
 }
 
