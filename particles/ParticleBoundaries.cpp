@@ -16,6 +16,11 @@ namespace {
 
 using core::BoundaryKind;
 
+/// Draws of a position clear of the obstacles before giving up: the bodies keep two cells
+/// clear of every side (core::readObstacles), so a draw fails with a probability below the
+/// bodies' share of the domain or the inlet band, and 1000 failures in a row mean no room.
+constexpr int MAX_PLACEMENT_ATTEMPTS = 1000;
+
 /// Wraps a coordinate into [0, length); false if it crossed more than one period (it is
 /// then left as is: the caller throws, outside the parallel loop).
 bool wrap(double& s, double length) {
@@ -171,7 +176,9 @@ void ParticleBoundaries::inject(Parcels& parcels, double dt, std::uint64_t seed,
     ParcelState p;
     // Entered at a uniformly distributed moment of the step, so the inlet band is uniform;
     // drawn again where the sphere would reach into an obstacle (none draws nothing more).
+    int attempts = 0;
     do {
+      if (++attempts > MAX_PLACEMENT_ATTEMPTS) throw std::runtime_error("inlet: no room beside geometry.obstacles");
       p.x = rng.uniform(0.0, m_grid.width);
       p.y = std::min(v_in * dt * rng.uniform(), 0.999999 * m_grid.dy);
     } while (core::overlapsObstacle(m_grid.obstacles, p.x, p.y, r));
@@ -196,7 +203,10 @@ void ParticleBoundaries::placeInitial(Parcels& parcels, std::uint64_t seed) {
   for (std::uint64_t k = 0; k < count; ++k) {
     ParcelState p;
     // Uniform over the gas volume: positions where the sphere reaches into an obstacle are drawn again.
+    int attempts = 0;
     do {
+      if (++attempts > MAX_PLACEMENT_ATTEMPTS)
+        throw std::runtime_error("particles.initial: no room beside geometry.obstacles");
       p.x = rng.uniform(0.0, m_grid.width);
       p.y = rng.uniform(0.0, m_grid.height);
     } while (core::overlapsObstacle(m_grid.obstacles, p.x, p.y, 0.5 * m_particles.diameter));
