@@ -89,8 +89,12 @@ void checkParcelVelocities(const Case& c) {
   const core::Node particles = c.config.root().child("particles");
   const auto& p = c.particles;
   const double cell = std::min(c.grid.dx, c.grid.dy);
-  if (p.inlet.enabled)
-    checkParcelVelocity({particles.child("inlet"), "velocity", p.inlet.velocity, c.grid.dy}, p.time_step);
+  if (p.inlet.enabled) {  // the inlet's own velocity, or the gas's (with_gas_velocity)
+    const double v = p.inlet.entryVelocity(c.boundaries.bottom.gas_velocity);
+    checkParcelVelocity({particles.child("inlet"), p.inlet.with_gas_velocity ? "with_gas_velocity" : "velocity", v,
+                         c.grid.dy},
+                        p.time_step);
+  }
   const double initial = std::hypot(p.initial.velocity_x, p.initial.velocity_y);
   checkParcelVelocity({particles.child("initial"), "velocity", initial, cell}, p.time_step);
   // The initial velocities are Gaussian about the mean: three standard deviations.
@@ -161,21 +165,9 @@ void checkPostprocessing(const Case& c) {
   }
 }
 
-/// Parcels do not yet see obstacles (no contacts, no exclusion from solid cells; issue #22),
-/// so they would cross a body unseen: refuse particles in such a domain.
-void checkObstacles(const Case& c) {
-  const bool has_particles = (c.particles.inlet.enabled && c.particles.inlet.realRate(1.0, 1.0) > 0.0) ||
-                             c.particles.initial.solids_fraction > 0.0;
-  if (!c.grid.obstacles.empty() && has_particles) {
-    c.config.root().child("geometry").fail("obstacles", "particles do not collide with obstacles yet: a run with "
-                                                        "obstacles takes no particle inlet and no initial particles");
-  }
-}
-
 }  // namespace
 
 void checkAcrossSections(const Case& c) {
-  checkObstacles(c);
   checkRunTiming(c);
   for (const Velocity& v : gasVelocities(c)) checkGasVelocity(v, c.gas);
   checkParcelVelocities(c);

@@ -9,6 +9,7 @@ add_library(riser_dem
   DemParams.cpp
   NeighbourList.cpp
   DemStep.cpp
+  ObstacleContact.cpp
   DemPhase.cpp
 )
 target_include_directories(riser_dem PUBLIC ${PROJECT_SOURCE_DIR})

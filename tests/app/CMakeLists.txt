@@ -118,3 +118,13 @@ if(SYSTEM_PYTHON3)
 endif()
 
 riser_skip_in_sanitizer_build(app_regression_tests app_tracer_tests)
+
+# Seed 002's cylinder channel, reduced (issue #22): particle balance, cylinder contacts, eta,
+# both paths, and the bit-identical restart with obstacles (CliTest-style, through the binary).
+riser_add_test(app_cylinder_wake_tests
+  SOURCES CylinderWakeTest.cpp
+  LIBS riser_app
+  LABELS app
+  TIMEOUT 600)
+target_compile_definitions(app_cylinder_wake_tests PRIVATE RISER_BINARY="$<TARGET_FILE:riser>")
+add_dependencies(app_cylinder_wake_tests riser)
