@@ -341,8 +341,8 @@ std::string Config::resolvedYaml() const {
   // A list of sections (Node::items: paths "key.0", "key.1", ...) is printed as a YAML
   // sequence, so that the resolved configuration reads back as the input did (a restart).
   const auto isList = [](const Tree& t) {
-    return !t.leaf && !t.children.empty() && std::all_of(t.children.begin(), t.children.end(), [](const auto& c) {
-      return !c.first.empty() && std::all_of(c.first.begin(), c.first.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    return !t.leaf && !t.names.empty() && std::all_of(t.names.begin(), t.names.end(), [](const std::string& n) {
+      return !n.empty() && std::all_of(n.begin(), n.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
     });
   };
   auto emit = [&](auto&& self, const Tree& t, int depth) -> void {
@@ -354,7 +354,7 @@ std::string Config::resolvedYaml() const {
         out += "\n";
         for (const auto& item : child.children) {
           const std::size_t start = out.size();
-          self(self, item.second, depth + 2);
+          self(self, item, depth + 2);
           // The item's first key carries the dash: "    key:" -> "  - key:" (same width).
           if (out.size() > start) out.replace(start, 2 * (depth + 2), std::string(2 * (depth + 1), ' ') + "- ");
         }
