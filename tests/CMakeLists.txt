@@ -19,6 +19,12 @@ function(riser_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  # ASan + UBSan make the physics tests several times slower: on the loaded 2-core machine two
+  # tests with a 300 s limit (HomogeneousCooling.FollowsHaffLaw, a CriticalVelocity case)
+  # ran past it in the sanitizer build.
+  if(RISER_SANITIZE)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
+  endif()
   # LABELS takes one label. The ';' of a list is escaped here, but gtest_discover_tests
   # (CMake 3.25) still sets only the first element, so a test with two labels ("dsmc;long")
   # is registered directly with add_test (tests/dsmc, tests/gas, tests/dem).
