@@ -76,7 +76,8 @@ DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)), m_obstacles(m_
   const core::Boundaries& b = m_setup.sides;
   m_has_walls = b.left.kind == core::BoundaryKind::Wall || b.right.kind == core::BoundaryKind::Wall ||
                 b.bottom.kind == core::BoundaryKind::Wall || b.top.kind == core::BoundaryKind::Wall ||
-                (!m_planar && b.front_back.kind == core::BoundaryKind::Wall);
+                (!m_planar && b.front_back.kind == core::BoundaryKind::Wall) ||
+                m_obstacles.size() > 0;  // the bodies of geometry.obstacles are walls too
 }
 
 void DemStep::chooseTimeStep() {

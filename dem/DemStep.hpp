@@ -233,7 +233,7 @@ class DemStep {
   NeighbourList m_list;
   NeighbourBox m_box;   ///< the domain as the list sees it (z periodic only off the monolayer)
   bool m_planar = true; ///< one layer: z stays on the mid-plane
-  bool m_has_walls = false;  ///< some side is a wall (else the wall pass is skipped)
+  bool m_has_walls = false;  ///< some side is a wall, or there are obstacles (else the wall pass is skipped)
   double m_moved = 0.0;      ///< bound on every particle's displacement since the list build, m
   // Sparse forces: m_touched lists the particles with contact forces or torques (m_loaded[k]
   // = 1); every other particle's force is exactly m g and its torque 0. Valid when m_sparse.
