@@ -30,26 +30,15 @@
 #include "particles/drag/DragLaws.hpp"
 #include "postproc/Analysis.hpp"
 #include "core/RunLock.hpp"
+#include "run_riser.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = riser::test::RiserResult;  // exit status, stdout and stderr together
 
-Result runRiser(const std::string& args) {
-  const std::string cmd = std::string(RISER_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+Result runRiser(const std::string& args) { return riser::test::runRiserCaptured(args); }
 
 const std::string TINY = std::string(RISER_TEST_DATA) + "/tiny_riser.yaml";
 
