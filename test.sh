@@ -14,6 +14,7 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   # Stop at the first report (also set at compile time: -fno-sanitize-recover=all), with
   # leak checking and symbolised stacks; the riser processes the tests start inherit these.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:strict_init_order=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$ROOT/tests/lsan.supp:print_suppressions=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
   export ASAN_SYMBOLIZER_PATH="${ASAN_SYMBOLIZER_PATH:-/usr/lib/llvm-14/bin/llvm-symbolizer}"
   set -- -LE long "$@"

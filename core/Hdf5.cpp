@@ -455,10 +455,20 @@ void writeCounts(hid_t loc, const std::string& name, std::span<const std::uint64
 }
 
 std::vector<std::uint64_t> readCounts(hid_t loc, const std::string& path) {
-  const Array a = readArray(loc, path);
-  std::vector<std::uint64_t> out(a.data.size());
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = static_cast<std::uint64_t>(a.data[k]);
-  return out;
+  // Read as int64, the type they are stored as, and converted modulo 2^64 (C++20): exact for
+  // every value, also for keys above 2^63 that the file holds as negative numbers (DEM wall
+  // and obstacle keys). Through double, those lost bits above 2^53 and a negative one cast
+  // to uint64 was undefined (UBSan).
+  Handle set(check(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), "open dataset '" + path + "'"));
+  Handle space(H5Dget_space(set.id()));
+  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space.id())));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  std::vector<std::int64_t> stored(product(dims));
+  if (!stored.empty()) {
+    checkStatus(H5Dread(set.id(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, stored.data()),
+                "read '" + path + "'");
+  }
+  return std::vector<std::uint64_t>(stored.begin(), stored.end());
 }
 
 void setCount(hid_t loc, const std::string& name, std::uint64_t value) {

@@ -658,21 +658,6 @@ void DemStep::save(hid_t group) const {
   h5::setCount(group, "wall_sides", 6);  // WALL_KEY leaves room for six walls (issue #19)
 }
 
-namespace {
-
-/// Contact::b as saved: counts are stored as int64, so a wall's key (WALL_KEY + side, above
-/// 2^63) is a negative number in the file. It comes back through int64 (modular, C++20): a
-/// negative double cast straight to uint64 is undefined (UBSan in the sanitizer build).
-std::vector<std::uint64_t> contactKeys(const std::vector<double>& stored) {
-  std::vector<std::uint64_t> out(stored.size());
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    out[k] = static_cast<std::uint64_t>(static_cast<std::int64_t>(stored[k]));
-  }
-  return out;
-}
-
-}  // namespace
-
 void DemStep::restore(hid_t group) {
   namespace h5 = core::h5;
   m_parcels.restore(h5::openGroup(group, "parcels").id(), 0.5 * m_setup.grid.depth);
@@ -683,7 +668,7 @@ void DemStep::restore(hid_t group) {
   m_max_diameter = 0.0;
   for (double d : m_parcels.diameter()) m_max_diameter = std::max(m_max_diameter, d);
   const h5::Handle contacts = h5::openGroup(group, "contacts");
-  const auto a = h5::readCounts(contacts.id(), "a"), b = contactKeys(h5::readArray(contacts.id(), "b").data);
+  const auto a = h5::readCounts(contacts.id(), "a"), b = h5::readCounts(contacts.id(), "b");
   const auto i = h5::readCounts(contacts.id(), "i"), j = h5::readCounts(contacts.id(), "j");
   const auto flags = h5::readCounts(contacts.id(), "flags");
   const auto xi = h5::readArray(contacts.id(), "spring").data, force = h5::readArray(contacts.id(), "force").data,

@@ -174,6 +174,11 @@ TEST(ShearTheory, GradAndNavierStokesBalanceHeatingAndCooling) {
 // shear_rate = 0 (or absent) is today's box bit for bit: the digests of 200 steps of a cube and
 // of a slab were recorded with main at f6141b4 (before Lees-Edwards existed), same seeds.
 TEST(ShearRegression, ZeroShearIsTodaysBoxBitForBit) {
+#if defined(__clang__)
+  // The digests are the gcc Release build's (target_clones, core/Simd.hpp); clang (the
+  // sanitizer build) rounds differently, like App.BitIdentityWithReferences, not run there.
+  GTEST_SKIP() << "digests recorded with the gcc build";
+#endif
   const std::string cube =
       "particles: {restitution: 0.8, real_per_parcel: 1, drag: {model: none}}\n"
       "collision: {scheme: ntc, subcells: [1, 1, 3], enskog: true}\n"
