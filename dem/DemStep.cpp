@@ -73,6 +73,11 @@ DemStep::DemStep(DemStepSetup setup) : m_setup(std::move(setup)), m_obstacles(m_
   m_planar = particles::oneLayer(m_setup.grid, m_setup.reference_diameter);
   const core::Grid& g = m_setup.grid;
   m_box = {g.width, g.height, g.depth, px, py, !m_planar && m_setup.sides.periodicZ()};
+  if (m_setup.shear_rate != 0.0) {
+    if (!px || !py) throw std::invalid_argument("DemStep: Lees-Edwards shear needs periodic x and y sides");
+    m_shear.emplace(m_setup.shear_rate, g.width, g.height);
+    m_box.shear = &*m_shear;
+  }
   const core::Boundaries& b = m_setup.sides;
   m_has_walls = b.left.kind == core::BoundaryKind::Wall || b.right.kind == core::BoundaryKind::Wall ||
                 b.bottom.kind == core::BoundaryKind::Wall || b.top.kind == core::BoundaryKind::Wall ||
@@ -226,7 +231,8 @@ void DemStep::kickDrift(double half_dt, double dt) {
   auto u = m_parcels.u(), v = m_parcels.v(), w = m_parcels.w();
   auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
   const bool move_z = !m_planar;  // one layer: z stays on the mid-plane, w only spins and slides
-  const bool px = m_setup.sides.periodicX(), py = m_setup.sides.periodicY(), pz = m_box.periodic_z;
+  const bool px = m_setup.sides.periodicX(), pz = m_box.periodic_z;
+  const bool py = m_setup.sides.periodicY() && !m_shear;  // sheared: the images' wrap below
   const double lx = m_box.width, ly = m_box.height, lz = m_box.depth;
   // Into [0, L): only a particle outside is touched (x - L floor(x/L), as before the fusion).
   auto wrap = [](double& q, double length) {
@@ -252,6 +258,15 @@ void DemStep::kickDrift(double half_dt, double dt) {
     if (pz) wrap(z[k], lz);
   }
   m_moved += std::sqrt(v2_max) * dt;  // no particle moved further since the list was built
+  if (m_shear) {  // the images at the end of the step, then the crossings of the y faces
+    m_shear->advance(dt);
+    const particles::LeesEdwardsCrossings crossed = m_shear->wrap(x, y, u);
+    m_crossings.up += crossed.up;
+    m_crossings.down += crossed.down;
+    // A pair across the faces also closes by the images' slide: gamma L_y dt per step, half
+    // of it on each partner's share of the skin (NeighbourList.hpp).
+    m_moved += 0.5 * std::abs(m_shear->imageVelocity()) * dt;
+  }
 }
 
 void DemStep::removeLeaving() {
@@ -441,12 +456,9 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   // Reads positions/velocities of i, j and m_contacts; appends the contact record to `out`.
   const auto id = m_parcels.id();
   if (id[i] > id[j]) std::swap(i, j);  // the spring belongs to (lower id, higher id)
-  const core::Grid& grid = m_setup.grid;
-  double dx = m_parcels.x()[j] - m_parcels.x()[i], dy = m_parcels.y()[j] - m_parcels.y()[i];
-  double dz = m_parcels.z()[j] - m_parcels.z()[i];  // 0 exactly in a monolayer
-  if (m_setup.sides.periodicX()) dx = minimumImage(dx, grid.width);
-  if (m_setup.sides.periodicY()) dy = minimumImage(dy, grid.height);
-  if (m_box.periodic_z) dz = minimumImage(dz, grid.depth);
+  const auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();  // z: 0 apart exactly in a monolayer
+  const Separation sep = separation(m_box, x[i], y[i], z[i], x[j], y[j], z[j]);
+  const double dx = sep.dx, dy = sep.dy, dz = sep.dz;
   const double r_i = 0.5 * m_parcels.diameter()[i], r_j = 0.5 * m_parcels.diameter()[j];
   const double reach = r_i + r_j + m_range_extra;
   const double dist2 = dx * dx + dy * dy + dz * dz;
@@ -475,7 +487,7 @@ void DemStep::pairContact(std::uint32_t i, std::uint32_t j, double dt, std::vect
   Vec3 f = Vec3::Zero();
   if (touching) {
     const Vec3 vi(m_parcels.u()[i], m_parcels.v()[i], m_parcels.w()[i]);
-    const Vec3 vj(m_parcels.u()[j], m_parcels.v()[j], m_parcels.w()[j]);
+    const Vec3 vj(m_parcels.u()[j] + sep.du, m_parcels.v()[j], m_parcels.w()[j]);  // of j's image
     const Vec3 wi(m_ox[i], m_oy[i], m_oz[i]), wj(m_ox[j], m_oy[j], m_oz[j]);
     // Velocity of i's contact point relative to j's.
     const Vec3 g = vi - vj + wi.cross(r_i * n) + wj.cross(r_j * n);
@@ -588,6 +600,17 @@ Agglomerates DemStep::agglomerates() const {
   return out;
 }
 
+Eigen::Matrix3d DemStep::contactVirial() const {
+  const auto x = m_parcels.x(), y = m_parcels.y(), z = m_parcels.z();
+  Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
+  for (const Contact& c : m_contacts) {
+    if (isBoundaryKey(c.b)) continue;
+    const Separation s = separation(m_box, x[c.i], y[c.i], z[c.i], x[c.j], y[c.j], z[c.j]);  // r_b - r_a
+    w -= Vec3(s.dx, s.dy, s.dz) * Vec3(c.force[0], c.force[1], c.force[2]).transpose();
+  }
+  return w;
+}
+
 Eigen::Vector3d DemStep::momentum() const {
   Vec3 p = Vec3::Zero();
   for (std::size_t k = 0; k < m_parcels.size(); ++k) {
@@ -656,6 +679,11 @@ void DemStep::save(hid_t group) const {
   h5::setCount(group, "particle_steps", m_step);
   h5::setCount(group, "forces_valid", m_forces_valid ? 1 : 0);
   h5::setCount(group, "wall_sides", 6);  // WALL_KEY leaves room for six walls (issue #19)
+  if (m_shear) {  // the images' offset and the crossing counts: a restart continues both
+    h5::setAttribute(group, "lees_edwards_offset", m_shear->offset());
+    h5::setCount(group, "lees_edwards_up", m_crossings.up);
+    h5::setCount(group, "lees_edwards_down", m_crossings.down);
+  }
 }
 
 void DemStep::restore(hid_t group) {
@@ -714,5 +742,11 @@ void DemStep::restore(hid_t group) {
   m_time = h5::numberAttribute(group, ".", "time");
   m_step = h5::countAttribute(group, "particle_steps");
   m_forces_valid = h5::countAttribute(group, "forces_valid") == 1;
+  if (m_shear) {
+    if (!h5::hasAttribute(group, ".", "lees_edwards_offset"))
+      throw std::runtime_error("checkpoint of an unsheared DEM box (no lees_edwards_offset)");
+    m_shear->setOffset(h5::numberAttribute(group, ".", "lees_edwards_offset"));
+    m_crossings = {h5::countAttribute(group, "lees_edwards_up"), h5::countAttribute(group, "lees_edwards_down")};
+  }
 }
 }  // namespace riser::dem

@@ -8,7 +8,8 @@
 /// front and back faces (boundaries.front_back) are soft walls (sides 4, 5) or periodic.
 ///
 /// One step (velocity Verlet, half-kick / drift / force / half-kick):
-///   v += F dt / 2m, omega += T dt / 2I -> x += v dt -> periodic wrap, open sides remove ->
+///   v += F dt / 2m, omega += T dt / 2I -> x += v dt -> periodic wrap (across the y faces
+///   the Lees-Edwards images of simple shear, if setup.shear_rate), open sides remove ->
 ///   neighbour list (rebuilt when stale) -> pair and wall contacts (new contact = one
 ///   collision) -> second half-kick.
 /// Forces at the end of a step are kept for the first half-kick of the next, so a step
@@ -26,12 +27,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "agglomeration/CohesionForceLaw.hpp"
 #include "core/Boundaries.hpp"
 #include "core/Grid.hpp"
+#include "particles/LeesEdwards.hpp"
 #include "particles/ParticleBoundaries.hpp"
 #include "particles/Parcels.hpp"
 #include "dem/ContactLaw.hpp"
@@ -58,6 +61,9 @@ struct DemStepSetup {
   double reference_diameter = 1.0e-6;  ///< smallest particle: sets the time step, m
   double reference_density = 1600.0;   ///< kg/m^3
   Eigen::Vector2d gravity{0.0, 0.0};   ///< m/s^2
+  /// du_x/dy of simple shear by Lees-Edwards images across the y faces (needs periodic x and
+  /// y; 0: plain periodic images), 1/s.
+  double shear_rate = 0.0;
 
   /// Reads `collision:` (DemParams, `contact:`, `wall_cohesion`) and particles.diameter /
   /// density from the root; `cohesion` is the force law the caller built (may be nullptr).
@@ -165,6 +171,14 @@ class DemStep {
   Eigen::Vector3d momentum() const;
   /// Sum of m |v|^2/2 + I |omega|^2/2, J.
   double kineticEnergy() const;
+  /// Sum over the particle-particle contacts of (r_a - r_b) (x) F_a, the contact part of the
+  /// virial: the collisional pressure tensor is this over the box volume (Allen & Tildesley
+  /// Eq. 2.60), J. At the positions of the last force evaluation (after step()).
+  Eigen::Matrix3d contactVirial() const;
+  /// The Lees-Edwards images (setup.shear_rate != 0), else nullptr.
+  const particles::LeesEdwards* leesEdwards() const { return m_shear ? &*m_shear : nullptr; }
+  /// Crossings of the sheared y faces since the start.
+  const particles::LeesEdwardsCrossings& shearCrossings() const { return m_crossings; }
   const ContactLaw& contactLaw() const { return *m_setup.contact; }
   /// Checkpoint: particles with their angular velocities, the forces held for the next
   /// half-kick, the contact list with its tangential springs, counters, balance, clock.
@@ -232,6 +246,8 @@ class DemStep {
   std::vector<std::vector<Contact>> m_thread_contacts;  ///< per OpenMP thread, merged into m_next
   NeighbourList m_list;
   NeighbourBox m_box;   ///< the domain as the list sees it (z periodic only off the monolayer)
+  std::optional<particles::LeesEdwards> m_shear;  ///< setup.shear_rate != 0 (m_box.shear points here)
+  particles::LeesEdwardsCrossings m_crossings;
   bool m_planar = true; ///< one layer: z stays on the mid-plane
   bool m_has_walls = false;  ///< some side is a wall, or there are obstacles (else the wall pass is skipped)
   double m_moved = 0.0;      ///< bound on every particle's displacement since the list build, m

@@ -16,8 +16,6 @@ int cellsAlong(double length, double edge, bool periodic) {
   return (periodic && n < 3) ? 1 : n;  // two periodic cells would see each pair twice
 }
 
-double minimumImage(double d, double length, bool periodic) { return periodic ? dem::minimumImage(d, length) : d; }
-
 }  // namespace
 
 void NeighbourList::build(const NeighbourBox& box, const View& p, double reach_extra, double skin, double min_cell) {
@@ -36,11 +34,12 @@ void NeighbourList::build(const NeighbourBox& box, const View& p, double reach_e
   const bool periodic[3] = {box.periodic_x, box.periodic_y, box.periodic_z};
   for (int a = 0; a < 3; ++a) {
     m_n[a] = cellsAlong(lengths[a], edge, periodic[a]);
-    m_cell[a] = lengths[a] / m_n[a];
     if (periodic[a] && lengths[a] < 2.0 * range)
       throw std::invalid_argument("DEM neighbour list: a periodic direction of " + std::to_string(lengths[a]) +
                                   " m is shorter than two list ranges (" + std::to_string(2.0 * range) + " m)");
   }
+  if (box.shear && m_n[1] == 1) m_n[0] = 1;  // no row across the y faces to pair with: one x cell
+  for (int a = 0; a < 3; ++a) m_cell[a] = lengths[a] / m_n[a];
   m_skin = skin;
   bin(box, p);
   m_pairs.clear();
@@ -77,11 +76,13 @@ void NeighbourList::cellPairs(int cx, int cy, int cz, const NeighbourBox& box, c
   const bool periodic[3] = {box.periodic_x, box.periodic_y, box.periodic_z};
   const int c = cx + m_n[0] * (cy + m_n[1] * cz);
   auto consider = [&](std::uint32_t i, std::uint32_t j) {
-    const double dx = minimumImage(p.x[j] - p.x[i], box.width, box.periodic_x);
-    const double dy = minimumImage(p.y[j] - p.y[i], box.height, box.periodic_y);
-    const double dz = minimumImage(p.z[j] - p.z[i], box.depth, box.periodic_z);
+    const Separation s = separation(box, p.x[i], p.y[i], p.z[i], p.x[j], p.y[j], p.z[j]);
     const double reach = 0.5 * (p.diameter[i] + p.diameter[j]) + reach_extra + m_skin;
-    if (dx * dx + dy * dy + dz * dz < reach * reach) m_pairs.push_back({i, j});
+    if (s.dx * s.dx + s.dy * s.dy + s.dz * s.dz < reach * reach) m_pairs.push_back({i, j});
+  };
+  auto cellWith = [&](int cn) {
+    for (std::uint32_t a = m_start[c]; a < m_start[c + 1]; ++a)
+      for (std::uint32_t b = m_start[cn]; b < m_start[cn + 1]; ++b) consider(m_items[a], m_items[b]);
   };
   for (std::uint32_t a = m_start[c]; a < m_start[c + 1]; ++a)
     for (std::uint32_t b = a + 1; b < m_start[c + 1]; ++b) consider(m_items[a], m_items[b]);
@@ -90,6 +91,9 @@ void NeighbourList::cellPairs(int cx, int cy, int cz, const NeighbourBox& box, c
       for (int ox = -1; ox <= 1; ++ox) {
         if (oz == 0 && (oy < 0 || (oy == 0 && ox <= 0))) continue;  // the other half, or the own cell
         const int o[3] = {ox, oy, oz}, at[3] = {cx, cy, cz};
+        // Across the sheared y faces: the whole displaced row, once (for ox = 0).
+        const bool slid = box.shear && oy != 0 && m_n[1] > 1 && (cy + oy < 0 || cy + oy >= m_n[1]);
+        if (slid && ox != 0) continue;
         int nb[3];
         bool inside = true;
         for (int k = 0; k < 3 && inside; ++k) {
@@ -99,9 +103,11 @@ void NeighbourList::cellPairs(int cx, int cy, int cz, const NeighbourBox& box, c
           if (nb[k] < 0 || nb[k] >= m_n[k]) inside = false;
         }
         if (!inside) continue;
-        const int cn = nb[0] + m_n[0] * (nb[1] + m_n[1] * nb[2]);
-        for (std::uint32_t a = m_start[c]; a < m_start[c + 1]; ++a)
-          for (std::uint32_t b = m_start[cn]; b < m_start[cn + 1]; ++b) consider(m_items[a], m_items[b]);
+        if (slid) {
+          for (int bx = 0; bx < m_n[0]; ++bx) cellWith(bx + m_n[0] * (nb[1] + m_n[1] * nb[2]));
+        } else {
+          cellWith(nb[0] + m_n[0] * (nb[1] + m_n[1] * nb[2]));
+        }
       }
 }
 

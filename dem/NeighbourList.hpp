@@ -13,11 +13,18 @@
 /// The cells of the build are at least one list range wide (the 27-cell stencil, half of it
 /// visited: 13 neighbours and the own cell). A direction with one cell (the monolayer's z, a
 /// small periodic box) visits no neighbours in it; a periodic direction that would have two
-/// cells gets one (two would list a pair twice through both images).
+/// cells gets one (two would list a pair twice through both images). Under Lees-Edwards
+/// shear the row across the y faces is displaced by the offset, which changes every step:
+/// a cell of the top row is paired with every cell of the bottom row (one x cell if y has
+/// only one), so the list holds for any offset, and the caller adds the images' drift
+/// (gamma L_y dt per step) to its displacement bound.
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "particles/LeesEdwards.hpp"
 
 namespace riser::dem {
 
@@ -33,7 +40,33 @@ inline double minimumImage(double d, double length) {
 struct NeighbourBox {
   double width = 1.0, height = 1.0, depth = 1.0;  ///< m
   bool periodic_x = false, periodic_y = false, periodic_z = false;
+  /// Lees-Edwards images across the y faces (periodic x and y), or nullptr; not owned.
+  const particles::LeesEdwards* shear = nullptr;
 };
+
+/// Separation r_b - r_a of two centres and the x-velocity of b's image relative to b: the
+/// minimum image in each periodic direction, across the y faces the sliding image of
+/// particles/LeesEdwards.hpp (x shifted by the offset, then the minimum image in x, which
+/// then may need more than one period).
+struct Separation {
+  double dx = 0.0, dy = 0.0, dz = 0.0, du = 0.0;
+};
+inline Separation separation(const NeighbourBox& box, double xa, double ya, double za, double xb, double yb,
+                             double zb) {
+  Separation s{xb - xa, yb - ya, zb - za, 0.0};
+  if (box.shear) {
+    const particles::LeesEdwardsImage image = box.shear->nearestImage(ya, yb);
+    s.dy += image.dy;
+    s.du = image.du;
+    s.dx += image.dx;
+    s.dx -= box.width * std::round(s.dx / box.width);
+  } else {
+    if (box.periodic_x) s.dx = minimumImage(s.dx, box.width);
+    if (box.periodic_y) s.dy = minimumImage(s.dy, box.height);
+  }
+  if (box.periodic_z) s.dz = minimumImage(s.dz, box.depth);
+  return s;
+}
 
 /// One listed pair (storage indices at the build).
 struct NeighbourPair {

@@ -1,7 +1,7 @@
 # dem tests: contact mechanics (two-particle), cohesion (critical sticking velocity),
 # homogeneous cooling (Haff) and counters. Fast set under label dem.
 riser_add_test(dem_tests
-  SOURCES test_contact.cpp test_cohesion.cpp test_cooling.cpp test_jkr.cpp test_threads.cpp test_dem_vs_dsmc.cpp test_cube.cpp test_obstacle.cpp
+  SOURCES test_contact.cpp test_cohesion.cpp test_cooling.cpp test_jkr.cpp test_threads.cpp test_dem_vs_dsmc.cpp test_cube.cpp test_obstacle.cpp test_shear.cpp
   LIBS riser_dem riser_dsmc
   LABELS dem TIMEOUT 300)
 # Data behind docs/figures/dem_*.png (scripts/dem_plots.py).
@@ -23,4 +23,15 @@ set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TI
 add_executable(dem_haff3d_tests test_haff3d.cpp)
 target_link_libraries(dem_haff3d_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
 
-riser_skip_in_sanitizer_build(dem_long_tests dem_verify dem_haff3d_tests)
+# Simple shear of the 3D cube with Lees-Edwards images (issue #19): the steady theta against
+# Grad x the Enskog transfer factor at phi = 0.05 (e = 0.9, 0.97) and against the DSMC cube at
+# phi = 0.01 (tests/dem/shear_box.hpp).
+add_executable(dem_shear_long_tests test_shear_long.cpp)
+target_link_libraries(dem_shear_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
+target_compile_definitions(dem_shear_long_tests PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(t CubeE09Phi005AgainstEnskog CubeE097Phi005AgainstEnskog DemAndDsmcAgreeAtPhi001)
+  add_test(NAME DemShearLong.${t} COMMAND dem_shear_long_tests --gtest_filter=DemShearLong.${t})
+  set_tests_properties(DemShearLong.${t} PROPERTIES LABELS "dem;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
+endforeach()
+
+riser_skip_in_sanitizer_build(dem_long_tests dem_verify dem_haff3d_tests dem_shear_long_tests)

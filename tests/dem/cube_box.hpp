@@ -41,6 +41,7 @@ struct Box3d {
   double depth = 0.0;          ///< 0: a cube (periodic in z); > 0: a slab of this depth with z walls
   int layers = 0;              ///< slab: lattice layers across the depth
   double friction = 0.0;       ///< mu, particles and walls (0: smooth spheres, the kinetic theory above)
+  double shear_rate = 0.0;     ///< Lees-Edwards gamma = du_x/dy, 1/s (cube only; test_shear.cpp)
   std::uint64_t seed = 1;
 };
 
@@ -59,6 +60,7 @@ inline std::unique_ptr<DemStep> emptyBox3d(const Box3d& b, double side, double d
   s.sides = core::Boundaries::periodicBox();
   if (b.depth > 0.0) s.sides.front_back.kind = core::BoundaryKind::Wall;
   s.dem.steps_per_contact = b.steps;
+  s.shear_rate = b.shear_rate;
   s.contact = std::make_unique<LinearSpringDashpot>(p);
   s.reference_diameter = D3;
   s.reference_density = RHO3;
