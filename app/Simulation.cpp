@@ -276,42 +276,54 @@ void Simulation::writeParcels(core::RunOutput& out) const {
                              {"size_distribution", "1", stats.size_distribution}});
 }
 
-RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,
-                          const std::string& checkpoint) {
+void Simulation::beginRun(core::RunOutput& out, const std::string& checkpoint) {
   const RunSettings& rs = m_case.run;
   const double dt = m_case.gas.time_step;
-  const long end_step = std::lround(rs.end_time / dt);
-  const long series_every = stepsIn(rs.series_interval, dt);
-  const long fields_every = stepsIn(rs.sample_interval, dt);
-  const long parcels_every = rs.parcel_snapshot_interval > 0 ? stepsIn(rs.parcel_snapshot_interval, dt) : 0;
-  const long checkpoint_every = rs.checkpoint_interval > 0 ? stepsIn(rs.checkpoint_interval, dt) : 0;
+  m_schedule.end_step = std::lround(rs.end_time / dt);
+  m_schedule.series_every = stepsIn(rs.series_interval, dt);
+  m_schedule.fields_every = stepsIn(rs.sample_interval, dt);
+  m_schedule.parcels_every = rs.parcel_snapshot_interval > 0 ? stepsIn(rs.parcel_snapshot_interval, dt) : 0;
+  m_schedule.checkpoint_every = rs.checkpoint_interval > 0 ? stepsIn(rs.checkpoint_interval, dt) : 0;
+  m_schedule.checkpoint = checkpoint;
   if (!out.resumed()) declareOutputs(out);
-  if (parcels_every > 0) {
+  if (m_schedule.parcels_every > 0) {
     // Every snapshot still to come is declared now: readers may watch the file from the first sample.
     const long first = out.resumed() ? static_cast<long>(m_gas_steps) + 1 : 0;
-    out.planParcelSnapshots(snapshotTimes(first, end_step, parcels_every, dt), PARCEL_COLUMNS);
+    out.planParcelSnapshots(snapshotTimes(first, m_schedule.end_step, m_schedule.parcels_every, dt),
+                            PARCEL_COLUMNS);
   }
   m_wall_start = std::chrono::steady_clock::now();
-  const double parcel_steps_at_start = m_parcel_steps;
-  auto sample = [&](long step) {
-    if (step % series_every == 0) writeSeries(out);
-    if (step % fields_every == 0) writeFields(out);
-    if (parcels_every > 0 && step % parcels_every == 0) writeParcels(out);
-    if (step % series_every == 0 || step % fields_every == 0) out.flush();
-  };
-  if (!out.resumed()) sample(0);
+  m_parcel_steps_at_start = m_parcel_steps;
+  if (!out.resumed()) sample(out, 0);
   m_times = {};
-  while (static_cast<long>(m_gas_steps) < end_step && !stop.load()) {
-    gasStep();
-    core::Lap lap;
-    const long step = static_cast<long>(m_gas_steps);
-    if (step % series_every == 0) checkParcels();
-    sample(step);
-    if (!checkpoint.empty() && checkpoint_every > 0 && step % checkpoint_every == 0) {
-      saveCheckpoint(checkpoint, out.written());
-    }
-    lap(m_times.output);
-    if (progress) progress->update(m_time, step, static_cast<long>(m_particles->parcels().size()));
+}
+
+void Simulation::sample(core::RunOutput& out, long step) {
+  const RunSchedule& s = m_schedule;
+  if (step % s.series_every == 0) writeSeries(out);
+  if (step % s.fields_every == 0) writeFields(out);
+  if (s.parcels_every > 0 && step % s.parcels_every == 0) writeParcels(out);
+  if (step % s.series_every == 0 || step % s.fields_every == 0) out.flush();
+}
+
+void Simulation::runStep(core::RunOutput& out) {
+  gasStep();
+  core::Lap lap;
+  const long step = static_cast<long>(m_gas_steps);
+  if (step % m_schedule.series_every == 0) checkParcels();
+  sample(out, step);
+  if (!m_schedule.checkpoint.empty() && m_schedule.checkpoint_every > 0 && step % m_schedule.checkpoint_every == 0) {
+    saveCheckpoint(m_schedule.checkpoint, out.written());
+  }
+  lap(m_times.output);
+}
+
+RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,
+                          const std::string& checkpoint) {
+  beginRun(out, checkpoint);
+  while (static_cast<long>(m_gas_steps) < m_schedule.end_step && !stop.load()) {
+    runStep(out);
+    if (progress) progress->update(m_time, static_cast<long>(m_gas_steps), static_cast<long>(m_particles->parcels().size()));
   }
   if (progress) progress->done();
   core::Lap lap;
@@ -321,7 +333,7 @@ RunTotals Simulation::run(core::RunOutput& out, core::Progress* progress, const 
   t.simulated_time = m_time;
   t.wall_time = wallTime();
   const double elapsed = t.wall_time - m_wall_before;
-  t.parcel_steps_per_second = elapsed > 0.0 ? (m_parcel_steps - parcel_steps_at_start) / elapsed : 0.0;
+  t.parcel_steps_per_second = elapsed > 0.0 ? (m_parcel_steps - m_parcel_steps_at_start) / elapsed : 0.0;
   t.times = m_times;
   t.gas_steps = m_gas_steps;
   t.particle_steps = m_particles->stepIndex();

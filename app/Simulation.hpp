@@ -68,6 +68,15 @@ class Simulation {
   RunTotals run(core::RunOutput& out, core::Progress* progress, const std::atomic<bool>& stop,
                 const std::string& checkpoint = {});
 
+  /// The parts of run(), for a driver that times its steps (bench/app/bench_coupled_step):
+  /// beginRun() declares the outputs and writes the t = 0 sample (of a fresh output), then
+  /// each runStep() advances one gas step and writes what the schedule says (samples, parcel
+  /// snapshots, checkpoints to `checkpoint` when non-empty), as run() does.
+  void beginRun(core::RunOutput& out, const std::string& checkpoint = {});
+  void runStep(core::RunOutput& out);
+  /// Wall time of this invocation by part, since beginRun().
+  const WallTimes& wallTimes() const { return m_times; }
+
   /// Writes everything needed to continue bit-identically to `path` (atomically: a
   /// temporary file renamed), with the output's sample counts (app/Checkpoint.cpp). If it
   /// cannot be written (disk full), throws core::WriteError and leaves the previous one.
@@ -89,6 +98,14 @@ class Simulation {
 
  private:
   void gasStep();
+  /// Writes the samples that gas step `step` is due (m_schedule) and flushes them.
+  void sample(core::RunOutput& out, long step);
+  /// Output intervals in gas steps, fixed by beginRun().
+  struct RunSchedule {
+    long end_step = 0, series_every = 1, fields_every = 1, parcels_every = 0, checkpoint_every = 0;
+    std::string checkpoint;  ///< path of the checkpoint file, empty for none
+  } m_schedule;
+  double m_parcel_steps_at_start = 0.0;  ///< m_parcel_steps at beginRun()
   core::ResumePoint restoreCheckpoint(const std::string& path);
   void declareOutputs(core::RunOutput& out) const;
   void writeSeries(core::RunOutput& out);
