@@ -151,7 +151,7 @@ void DemPhase::inject(double dt_gas) {
   }
 }
 
-void DemPhase::porosity(std::span<double> eps_g) const { particles::computePorosity(m_phase.parcels(), m_grid, eps_g); }
+void DemPhase::porosity(std::span<double> eps_g) const { particles::computePorosity(m_phase.parcels(), m_grid, eps_g, m_porosity_cells); }
 
 void DemPhase::interphaseCoupling(std::span<double> beta, std::span<double> s_x,
                                   std::span<double> s_y) const {

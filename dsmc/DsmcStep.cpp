@@ -188,7 +188,7 @@ void DsmcStep::advance(const gas::GasFieldView& gas, double dt_gas) {
 }
 
 void DsmcStep::porosity(std::span<double> eps_g) const {
-  particles::computePorosity(m_parcels, m_setup.grid, eps_g);
+  particles::computePorosity(m_parcels, m_setup.grid, eps_g, m_porosity_cells);
 }
 
 void DsmcStep::interphaseCoupling(std::span<double> beta, std::span<double> s_x,

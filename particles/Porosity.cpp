@@ -1,20 +1,68 @@
 #include "particles/Porosity.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
+
+#include <omp.h>
 
 #include "core/Constants.hpp"
 
 namespace riser::particles {
 
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g, double min_porosity) {
+  std::vector<std::uint32_t> cell_of;
+  computePorosity(parcels, grid, eps_g, cell_of, min_porosity);
+}
+
+void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
+                     std::vector<std::uint32_t>& cell_of, double min_porosity) {
   if (eps_g.size() != grid.cells()) throw std::invalid_argument("computePorosity: eps_g must have one value per cell");
-  std::fill(eps_g.begin(), eps_g.end(), 0.0);  // first the solid volume per cell
+  const std::size_t n = parcels.size(), cells = grid.cells();
+  cell_of.resize(n);  // within capacity after the first steps: no allocation
   const auto x = parcels.x(), y = parcels.y(), d = parcels.diameter(), w = parcels.weight();
-  for (std::size_t k = 0; k < parcels.size(); ++k)
-    eps_g[grid.index(grid.column(x[k]), grid.row(y[k]))] += core::sphereVolume(d[k], w[k]);
   const double inv_volume = 1.0 / grid.cellVolume();
-  for (double& e : eps_g) e = std::max(min_porosity, 1.0 - e * inv_volume);
+  const double dx = grid.dx, dy = grid.dy;
+  const int nx = grid.nx, ny = grid.ny;
+  std::uint32_t* cell = cell_of.data();
+  double* eps = eps_g.data();
+#pragma omp parallel
+  {
+    // Pass 1 (reads x, y; writes cell): the cell of each parcel, as core::Grid::column/row
+    // compute it (truncation, then clamping), inlined so that the loop vectorises.
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const int i = std::clamp(static_cast<int>(x[k] / dx), 0, nx - 1);
+      const int j = std::clamp(static_cast<int>(y[k] / dy), 0, ny - 1);
+      cell[k] = static_cast<std::uint32_t>(i + nx * j);
+    }  // implied barrier: every cell index is written
+    // Pass 2 (reads cell, d, w; writes eps of the thread's own cells): each thread owns a
+    // contiguous cell range and adds its parcels' solid volume in ascending parcel order,
+    // which is the serial loop's order per cell, so the sums are bit-identical for any
+    // thread count. The parcels are nearly in cell order (sorted by bin at the start of the
+    // sub-step), so the range boundaries are the cells of the parcels at the even parcel
+    // splits: each thread adds about n / threads volumes and skips the rest on a branch
+    // that is predicted.
+    const auto t = static_cast<std::size_t>(omp_get_thread_num()),
+               threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto boundary = [&](std::size_t b) -> std::size_t {
+      if (b == 0 || n == 0) return 0;
+      if (b >= threads) return cells;
+      return cell[n * b / threads];
+    };
+    // Thread t owns [B_t, B_t+1) with B_t the running maximum of boundary(0..t): the raw
+    // boundaries are non-decreasing only if the split parcels are in cell order, the running
+    // maximum keeps the ranges disjoint and covering either way.
+    std::size_t lo = 0;
+    for (std::size_t b = 0; b <= t; ++b) lo = std::max(lo, boundary(b));
+    const std::size_t hi = std::max(lo, boundary(t + 1));
+    std::fill(eps + lo, eps + hi, 0.0);  // first the solid volume per cell
+    const auto span = static_cast<std::uint32_t>(hi - lo), base = static_cast<std::uint32_t>(lo);
+    for (std::size_t k = 0; k < n; ++k)
+      if (cell[k] - base < span) eps[cell[k]] += core::sphereVolume(d[k], w[k]);
+    for (std::size_t c = lo; c < hi; ++c) eps[c] = std::max(min_porosity, 1.0 - eps[c] * inv_volume);
+  }
 }
 
 double porosity2D(double real_particles, double diameter, double cell_area) {

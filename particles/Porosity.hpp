@@ -8,7 +8,9 @@
 /// fraction is sum_i W pi d^3/6 / (dx dy depth), which is what computePorosity() returns;
 /// with depth = d it is Eq. (13) exactly (tested).
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/Grid.hpp"
 #include "particles/Parcels.hpp"
@@ -19,6 +21,12 @@ namespace riser::particles {
 /// at least `min_porosity` so that a packed cell cannot drive the gas solver singular.
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
                      double min_porosity = 0.3);
+
+/// The same, with `cell_of` (resized to the parcel count) as scratch for each parcel's cell,
+/// so that a caller that keeps it allocates nothing per step. On OpenMP threads, each
+/// adding the volumes of its own cells in parcel order: bit-identical for any thread count.
+void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
+                     std::vector<std::uint32_t>& cell_of, double min_porosity = 0.3);
 
 /// Seed 000 Eq. (12): 2D areal porosity of `parcels` real particles of diameter d in a cell of area dx dy.
 double porosity2D(double real_particles, double diameter, double cell_area);
