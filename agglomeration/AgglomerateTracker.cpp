@@ -57,6 +57,7 @@ AgglomerateTracker::Slot AgglomerateTracker::slotOf(ParcelId id) {
   if (m_slot_of_id.size() <= static_cast<std::size_t>(id))
     m_slot_of_id.resize(static_cast<std::size_t>(id) + 1, NO_SLOT);
   m_slot_of_id[static_cast<std::size_t>(id)] = s;
+  setTrackedBit(id, true);
   ++m_parcels;
   return s;
 }
@@ -83,6 +84,7 @@ void AgglomerateTracker::removeParcel(ParcelId id) {
   release(id);
   m_live[s] = false;
   m_slot_of_id[static_cast<std::size_t>(id)] = NO_SLOT;
+  setTrackedBit(id, false);
   --m_parcels;
   m_free.push_back(s);
   // No stale mark needed: a parcel without bonds is its own singleton root once release()

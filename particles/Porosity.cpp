@@ -59,8 +59,23 @@ void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<d
     const std::size_t hi = std::max(lo, boundary(t + 1));
     std::fill(eps + lo, eps + hi, 0.0);  // first the solid volume per cell
     const auto span = static_cast<std::uint32_t>(hi - lo), base = static_cast<std::uint32_t>(lo);
-    for (std::size_t k = 0; k < n; ++k)
-      if (cell[k] - base < span) eps[cell[k]] += core::sphereVolume(d[k], w[k]);
+    // The running sum of a run of parcels in one cell stays in a register (parcels of a cell
+    // are mostly consecutive): adding into eps[c] in memory chained every add through a
+    // store and a reload. The additions per cell are the same, in the same order.
+    constexpr std::uint32_t NONE = ~std::uint32_t{0};
+    std::uint32_t current = NONE;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t c = cell[k];
+      if (c - base >= span) continue;
+      if (c != current) {
+        if (current != NONE) eps[current] = sum;
+        current = c;
+        sum = eps[c];
+      }
+      sum += core::sphereVolume(d[k], w[k]);
+    }
+    if (current != NONE) eps[current] = sum;
     for (std::size_t c = lo; c < hi; ++c) eps[c] = std::max(min_porosity, 1.0 - eps[c] * inv_volume);
   }
 }
