@@ -150,7 +150,7 @@ class AgglomerateTracker {
   using Slot = std::uint32_t;
   Slot slotOf(ParcelId id);                  ///< registers when unknown
   const Slot* findSlot(ParcelId id) const {  ///< nullptr when untracked
-    if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
+    if (!tracked(id)) return nullptr;  // the bitmap first: an untracked id costs no slot-table miss
     const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
     return *s == NO_SLOT ? nullptr : s;
   }
@@ -161,9 +161,9 @@ class AgglomerateTracker {
   std::vector<std::size_t> sizeHistogram() const;
 
   /// Whether `id` has a slot: one bit per id, the same answer as findSlot() != nullptr from
-  /// a table 32 times smaller (40 kB at 3.2e5 ids: cache-resident), for gatherPoints, which
-  /// asks it of every untracked parcel every gas step (a findSlot there missed the cache on
-  /// each, perf: 65 % of gatherPoints on that load).
+  /// a table 32 times smaller (40 kB at 3.2e5 ids: cache-resident). findSlot() asks it first:
+  /// gatherPoints looks up every untracked parcel every gas step, and the slot-table load of
+  /// each missed the cache (perf: 65 % of gatherPoints on that load).
   bool tracked(ParcelId id) const {
     const auto u = static_cast<std::size_t>(id);
     return id >= 0 && (u >> 6) < m_tracked_bits.size() && ((m_tracked_bits[u >> 6] >> (u & 63)) & 1u) != 0;
@@ -229,7 +229,7 @@ void AgglomerateTracker::gatherPoints(const Ids& ids, PositionAt&& position_at,
     const auto id = static_cast<ParcelId>(ids[k]);
     Slot s = hinted ? slot_hints[static_cast<std::size_t>(k)] : NO_SLOT;
     if (s >= m_id.size() || m_id[s] != id || !m_live[s]) {  // no hint, or a stale one
-      const Slot* f = tracked(id) ? findSlot(id) : nullptr;
+      const Slot* f = findSlot(id);
       s = f ? *f : NO_SLOT;
       if (hinted) slot_hints[static_cast<std::size_t>(k)] = s;
     }

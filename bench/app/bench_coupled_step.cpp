@@ -19,7 +19,8 @@
 // can be held against run.log's "wall time by part" of the same riser run divided by its
 // step count. The base case's parcel snapshots (every 1000 steps) and checkpoints (every
 // 5000) do not fall in a 400-step window: one checkpoint is timed after the loop and its
-// share per step reported as checkpoint_per_step.
+// share per step reported as checkpoint_per_step. cpu_all and cpu_main: CPU ms per step of
+// the process and of the main thread (figures that a loaded machine does not inflate).
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -27,6 +28,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -57,6 +59,12 @@ struct CoupledRun {
   fs::path dir;
   std::string checkpoint;
 };
+
+double cpuSeconds(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 CoupledRun build(long measured_steps) {
   CoupledRun r;
@@ -92,7 +100,10 @@ void coupledStep(benchmark::State& state) {
   std::map<std::string, double> stages0;
   for (const auto& [name, s] : r.sim->particles().stageTimes()) stages0[name] = s;
   const double parcels0 = static_cast<double>(r.sim->parcels().size());
+  const double process0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID), main0 = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   for (auto _ : state) r.sim->runStep(*r.out);
+  const double process_cpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process0,
+               main_cpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - main0;
   const double n = static_cast<double>(state.iterations());
   const riser::app::WallTimes& parts = r.sim->wallTimes();
   const auto perStep = [&](double seconds) { return benchmark::Counter(1e3 * seconds / n); };
@@ -101,6 +112,11 @@ void coupledStep(benchmark::State& state) {
   state.counters["gas"] = perStep(parts.gas - parts0.gas);
   state.counters["output"] = perStep(parts.output - parts0.output);
   for (const auto& [name, s] : r.sim->particles().stageTimes()) state.counters["p_" + name] = perStep(s - stages0[name]);
+  // On a loaded machine wall time per step says little; CPU time does: the process's is the
+  // work of all threads, the main thread's is the step's critical path when every other thread
+  // is awake when needed (it runs every serial part and its share of every parallel one).
+  state.counters["cpu_all"] = perStep(process_cpu);
+  state.counters["cpu_main"] = perStep(main_cpu);
   state.counters["parcels"] = 0.5 * (parcels0 + static_cast<double>(r.sim->parcels().size()));
   // Parcel-steps per second of wall time, one particle sub-step per gas step in the base case.
   state.counters["parcel_steps_per_s"] =
