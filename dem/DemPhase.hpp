@@ -18,6 +18,7 @@
 #include "dem/DemStep.hpp"
 #include "particles/GasSampler.hpp"
 #include "particles/ParticleMotion.hpp"
+#include "particles/Porosity.hpp"
 #include "particles/ParticleParams.hpp"
 #include "particles/ParticlePhase.hpp"
 #include "particles/drag/DragLaw.hpp"
@@ -75,7 +76,7 @@ class DemPhase final : public particles::ParticlePhase {
   particles::GasSampler m_sampler;
   particles::DragExchange m_exchange;
   std::vector<double> m_coef;  ///< D of each particle in the current step, kg/s
-  mutable std::vector<std::uint32_t> m_porosity_cells;  ///< scratch of porosity(): each parcel's cell
+  mutable particles::PorosityScratch m_porosity_cells;  ///< scratch of porosity()
   mutable std::vector<std::uint64_t> m_sticking;  ///< scratch of counters(): new bonds + bonded re-collisions
   std::uint64_t m_seed = 1;
   std::uint64_t m_gas_step = 0;   ///< key of the injection stream

@@ -34,6 +34,7 @@
 #include "particles/ParticleBoundaries.hpp"
 #include "particles/ParticleMotion.hpp"
 #include "particles/ParticleParams.hpp"
+#include "particles/Porosity.hpp"
 
 namespace riser::core {
 class Node;
@@ -158,7 +159,7 @@ class DsmcStep {
   std::unique_ptr<CohesiveForce> m_cohesive;
   particles::DragExchange m_exchange;
   std::vector<double> m_extra_force;
-  mutable std::vector<std::uint32_t> m_porosity_cells;  ///< scratch of porosity(): each parcel's cell
+  mutable particles::PorosityScratch m_porosity_cells;  ///< scratch of porosity()
   std::uint64_t m_step = 0;
   agglomeration::AgglomerateTracker* m_tracker = nullptr;
   double m_break_distance = 0.0;                ///< stretched-bond length, m (0: never)

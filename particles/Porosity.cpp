@@ -12,32 +12,36 @@
 namespace riser::particles {
 
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g, double min_porosity) {
-  std::vector<std::uint32_t> cell_of;
-  computePorosity(parcels, grid, eps_g, cell_of, min_porosity);
+  PorosityScratch scratch;
+  computePorosity(parcels, grid, eps_g, scratch, min_porosity);
 }
 
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
-                     std::vector<std::uint32_t>& cell_of, double min_porosity) {
+                     PorosityScratch& scratch, double min_porosity) {
   if (eps_g.size() != grid.cells()) throw std::invalid_argument("computePorosity: eps_g must have one value per cell");
   const std::size_t n = parcels.size(), cells = grid.cells();
-  cell_of.resize(n);  // within capacity after the first steps: no allocation
+  scratch.cell.resize(n);  // within capacity after the first steps: no allocation
+  scratch.volume.resize(n);
   const auto x = parcels.x(), y = parcels.y(), d = parcels.diameter(), w = parcels.weight();
   const double inv_volume = 1.0 / grid.cellVolume();
   const double dx = grid.dx, dy = grid.dy;
   const int nx = grid.nx, ny = grid.ny;
-  std::uint32_t* cell = cell_of.data();
+  std::uint32_t* cell = scratch.cell.data();
+  double* volume = scratch.volume.data();
   double* eps = eps_g.data();
 #pragma omp parallel
   {
-    // Pass 1 (reads x, y; writes cell): the cell of each parcel, as core::Grid::column/row
-    // compute it (truncation, then clamping), inlined so that the loop vectorises.
+    // Pass 1 (reads x, y, d, w; writes cell, volume): the cell of each parcel, as
+    // core::Grid::column/row compute it (truncation, then clamping), inlined so that the loop
+    // vectorises, and its solid volume (the division there would stall pass 2's chain).
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       const int i = std::clamp(static_cast<int>(x[k] / dx), 0, nx - 1);
       const int j = std::clamp(static_cast<int>(y[k] / dy), 0, ny - 1);
       cell[k] = static_cast<std::uint32_t>(i + nx * j);
+      volume[k] = core::sphereVolume(d[k], w[k]);
     }  // implied barrier: every cell index is written
-    // Pass 2 (reads cell, d, w; writes eps of the thread's own cells): each thread owns a
+    // Pass 2 (reads cell, volume; writes eps of the thread's own cells): each thread owns a
     // contiguous cell range and adds its parcels' solid volume in ascending parcel order,
     // which is the serial loop's order per cell, so the sums are bit-identical for any
     // thread count. The parcels are nearly in cell order (sorted by bin at the start of the
@@ -73,7 +77,7 @@ void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<d
         current = c;
         sum = eps[c];
       }
-      sum += core::sphereVolume(d[k], w[k]);
+      sum += volume[k];
     }
     if (current != NONE) eps[current] = sum;
     for (std::size_t c = lo; c < hi; ++c) eps[c] = std::max(min_porosity, 1.0 - eps[c] * inv_volume);

@@ -22,11 +22,16 @@ namespace riser::particles {
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
                      double min_porosity = 0.3);
 
-/// The same, with `cell_of` (resized to the parcel count) as scratch for each parcel's cell,
-/// so that a caller that keeps it allocates nothing per step. On OpenMP threads, each
-/// adding the volumes of its own cells in parcel order: bit-identical for any thread count.
+/// Per-parcel scratch of computePorosity(), kept by the caller so that a step allocates nothing.
+struct PorosityScratch {
+  std::vector<std::uint32_t> cell;  ///< cell of each parcel
+  std::vector<double> volume;       ///< solid volume of each parcel, m^3
+};
+
+/// The same with the caller's scratch. On OpenMP threads, each adding the volumes of its own
+/// cells in parcel order: bit-identical for any thread count.
 void computePorosity(const Parcels& parcels, const core::Grid& grid, std::span<double> eps_g,
-                     std::vector<std::uint32_t>& cell_of, double min_porosity = 0.3);
+                     PorosityScratch& scratch, double min_porosity = 0.3);
 
 /// Seed 000 Eq. (12): 2D areal porosity of `parcels` real particles of diameter d in a cell of area dx dy.
 double porosity2D(double real_particles, double diameter, double cell_area);

@@ -1,9 +1,11 @@
 // Walls (seed 000 Eq. 17), periodic sides, outlet, injection and the exact parcel balance;
 // porosity (Eqs. 12-13); the particles: section.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/Config.hpp"
@@ -223,6 +225,35 @@ TEST(Porosity, EqualsPseudo3DConversionOfTheArealFraction) {
   EXPECT_NEAR(eps[grid.index(1, 1)], expected, 1e-14);
   EXPECT_NEAR(1.0 - eps[grid.index(1, 1)], 700.0 * core::PI * d * d * d / 6.0 / grid.cellVolume(), 1e-14);
   EXPECT_DOUBLE_EQ(eps[0], 1.0);
+}
+
+// The threaded porosity (each thread sums its own cell range) equals the serial sum over
+// parcels in storage order bit for bit, whatever the thread count, also for parcels out of
+// cell order, of mixed sizes, and outside the grid (clamped to the edge cells).
+TEST(Porosity, BitIdenticalToTheSerialSumForAnyThreadCount) {
+  const auto grid = core::Grid::uniform(7, 11, 7e-3, 1.1e-2, 1e-6);
+  particles::Parcels p;
+  std::uint64_t state = 12345;
+  const auto next = [&] {  // a small LCG: positions in [-0.1, 1.1) of the domain, any order
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int k = 0; k < 5000; ++k) {
+    const double x = (1.2 * next() - 0.1) * grid.width, y = (1.2 * next() - 0.1) * grid.height;
+    p.add({x, y, 0.0, 0.0, 0.0, 1e-6 * (0.5 + next()), 1600.0, 100.0 * (1.0 + next())});
+  }
+  std::vector<double> serial(grid.cells(), 0.0);  // the loop computePorosity replaced
+  for (std::size_t k = 0; k < p.size(); ++k)
+    serial[grid.index(grid.column(p.x()[k]), grid.row(p.y()[k]))] += core::sphereVolume(p.diameter()[k], p.weight()[k]);
+  for (double& e : serial) e = std::max(0.3, 1.0 - e * (1.0 / grid.cellVolume()));
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    std::vector<double> eps(grid.cells(), -1.0);
+    particles::computePorosity(p, grid, eps);
+    for (std::size_t c = 0; c < eps.size(); ++c) ASSERT_EQ(eps[c], serial[c]) << "cell " << c << ", " << threads << " threads";
+  }
+  omp_set_num_threads(threads_before);
 }
 
 }  // namespace
