@@ -150,7 +150,7 @@ class AgglomerateTracker {
   using Slot = std::uint32_t;
   Slot slotOf(ParcelId id);                  ///< registers when unknown
   const Slot* findSlot(ParcelId id) const {  ///< nullptr when untracked
-    if (id < 0 || static_cast<std::size_t>(id) >= m_slot_of_id.size()) return nullptr;
+    if (!tracked(id)) return nullptr;  // the bitmap first: an untracked id costs no slot-table miss
     const Slot* s = &m_slot_of_id[static_cast<std::size_t>(id)];
     return *s == NO_SLOT ? nullptr : s;
   }
@@ -160,10 +160,26 @@ class AgglomerateTracker {
   /// Histogram N_a(A) of component sizes over live parcels.
   std::vector<std::size_t> sizeHistogram() const;
 
+  /// Whether `id` has a slot: one bit per id, the same answer as findSlot() != nullptr from
+  /// a table 32 times smaller (40 kB at 3.2e5 ids: cache-resident). findSlot() asks it first:
+  /// gatherPoints looks up every untracked parcel every gas step, and the slot-table load of
+  /// each missed the cache (perf: 65 % of gatherPoints on that load).
+  bool tracked(ParcelId id) const {
+    const auto u = static_cast<std::size_t>(id);
+    return id >= 0 && (u >> 6) < m_tracked_bits.size() && ((m_tracked_bits[u >> 6] >> (u & 63)) & 1u) != 0;
+  }
+  void setTrackedBit(ParcelId id, bool on) {
+    const auto u = static_cast<std::size_t>(id);
+    if ((u >> 6) >= m_tracked_bits.size()) m_tracked_bits.resize((u >> 6) + 1, 0);
+    const std::uint64_t bit = std::uint64_t{1} << (u & 63);
+    m_tracked_bits[u >> 6] = on ? (m_tracked_bits[u >> 6] | bit) : (m_tracked_bits[u >> 6] & ~bit);
+  }
+
   static constexpr Slot NO_SLOT = ~Slot{0};
   /// Slot of each parcel id, NO_SLOT when untracked. Dense: dsmc/ and dem/ number parcels
   /// 0, 1, 2, ..., and a lookup here is on every collision and every label query.
   std::vector<Slot> m_slot_of_id;
+  std::vector<std::uint64_t> m_tracked_bits;  ///< bit id: m_slot_of_id[id] != NO_SLOT (tracked())
   std::size_t m_parcels = 0;               ///< tracked parcels
   std::vector<ParcelId> m_id;              ///< per slot
   std::vector<bool> m_live;                ///< per slot
