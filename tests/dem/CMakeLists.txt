@@ -15,12 +15,17 @@ target_link_libraries(dem_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest G
 # 413 s measured at load 7-12 on 2 cores, so the limit leaves room for a loaded machine.
 add_test(NAME HaffLong.FourReplicasOf4096 COMMAND dem_long_tests --gtest_filter=HaffLong.FourReplicasOf4096)
 set_tests_properties(HaffLong.FourReplicasOf4096 PROPERTIES LABELS "dem;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
-# 3D Haff (issue #19): two replicas of 1728 spheres to 10 tau0 at e = 0.9 and 0.7. Built but
-# not registered with CTest: the DEM cools slower than Haff's law by up to 4.2 % (e = 0.9) and
-# 6.1 % (e = 0.7) against the issue's 3 %, a discrepancy not yet explained (docs/dem.md,
-# "3D Haff: open"); run it by hand with build/tests/dem/dem_haff3d_tests. It goes back into
-# the suite once the cause is found, with the tolerance unchanged.
+# 3D Haff (issue #19): four replicas of 1728 spheres at e = 0.9 to 10 tau0 (test_haff3d.cpp:
+# the tolerance and what the DEM does beyond Haff's law; docs/dem.md "3D Haff"). The e = 0.7
+# case (Haff3dLong.CubeE07ExcessByHand, ~3% slower than Haff from velocity correlations and
+# near-critical shear modes) is run by hand.
 add_executable(dem_haff3d_tests test_haff3d.cpp)
 target_link_libraries(dem_haff3d_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
+add_test(NAME Haff3dLong.CubeE09 COMMAND dem_haff3d_tests --gtest_filter=Haff3dLong.CubeE09)
+set_tests_properties(Haff3dLong.CubeE09 PROPERTIES LABELS "dem;long" TIMEOUT 1800 ENVIRONMENT "${RISER_TEST_ENV}")
+# Diagnostics behind docs/dem.md "3D Haff" (collision statistics, Fourier modes, two-body
+# restitution); its outputs are tests/dem/haff3d_study/*.txt.
+add_executable(dem_haff3d_study haff3d_study.cpp)
+target_link_libraries(dem_haff3d_study PRIVATE riser_dem riser_dsmc riser_warnings)
 
-riser_skip_in_sanitizer_build(dem_long_tests dem_verify dem_haff3d_tests)
+riser_skip_in_sanitizer_build(dem_long_tests dem_verify dem_haff3d_tests dem_haff3d_study)

@@ -109,18 +109,44 @@ inline std::unique_ptr<DemStep> makeBox3d(const Box3d& b, double t_c = 0.0) {
   return dem;
 }
 
-/// Restitution the integrator gives the linear contact of box b (head-on pair, the box's
-/// t_c and step): velocity Verlet errs by O(zeta omega dt) in e (docs/dem.md), which Haff's
-/// 1 - e^2 magnifies by 2 e^2/(1 - e^2) (8.5 at e = 0.9).
-inline double integratedRestitution(const Box3d& b) {
+/// Head-on pair of box b (its t_c and step) at closing speed 0.1 m/s whose contact starts a
+/// fraction `phase` in [0, 1) into a step (< 0: the fixed set-up of integratedRestitution);
+/// returns the integrated restitution.
+inline double headOnRestitution(const Box3d& b, double phase) {
   const double t_c = b.contact_fraction / enskogFrequency(b.phi, THETA3);
   auto pair = emptyBox3d(b, 20.0 * D3, 20.0 * D3, t_c);
   const double g = 0.1;  // m/s; the linear law's e does not depend on it
+  const double dt = pair->timeStep();
+  // Gap closed after 50 + phase steps (or 0.5 d / g for the fixed set-up).
+  const double gap = phase < 0.0 ? 0.5 * D3 : g * dt * (50.0 + phase);
   pair->add({{.x = 9.0 * D3, .y = 10.0 * D3, .u = 0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-  pair->add({{.x = 10.5 * D3, .y = 10.0 * D3, .u = -0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-  const double t_end = 1.0 * D3 / g + 3.0 * t_c;  // meet after 0.5 d / g, part after t_c
-  while (pair->time() < t_end) pair->step(pair->timeStep());
+  pair->add({{.x = 10.0 * D3 + gap, .y = 10.0 * D3, .u = -0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+  const double t_end = gap / g + 3.0 * t_c + 2.0 * dt;  // meet after gap / g, part after t_c
+  while (pair->time() < t_end) pair->step(dt);
   return (pair->parcels().u()[1] - pair->parcels().u()[0]) / g;
+}
+
+/// Restitution the integrator gives the linear contact of box b (head-on pair, the box's
+/// t_c and step, one fixed onset phase): velocity Verlet errs by O(zeta omega dt) in e
+/// (docs/dem.md), which Haff's 1 - e^2 magnifies by 2 e^2/(1 - e^2) (8.5 at e = 0.9).
+inline double integratedRestitution(const Box3d& b) { return headOnRestitution(b, -1.0); }
+
+/// The restitution a gas of box b's contacts has: the integrator's e depends on where in a
+/// step a contact starts (it jumps by up to 2 zeta omega dt where the contact gains or loses
+/// a step: 0.8992-0.9061 at e = 0.9, 0.6948-0.7129 at e = 0.7, 30 steps per contact), and
+/// a gas samples that phase uniformly. The linear law's e does not depend on the speed, so
+/// each collision loses (1 - e(s)^2) m* g_n^2/2 with s independent of g_n: the gas cools as
+/// with e_gas = sqrt(1 - <1 - e(s)^2>_s), averaged here over `phases` onset phases
+/// (midpoint rule). 30 steps per contact: 0.89987 at e = 0.9, 0.69872 at 0.7 (the fixed
+/// phase of integratedRestitution gives 0.89967 and 0.69579, whose 1 - e^2 is 0.2% and 0.8%
+/// too large).
+inline double phaseAveragedRestitution(const Box3d& b, int phases = 40) {
+  double loss = 0.0;
+  for (int i = 0; i < phases; ++i) {
+    const double e = headOnRestitution(b, (i + 0.5) / phases);
+    loss += (1.0 - e * e) / phases;
+  }
+  return std::sqrt(1.0 - loss);
 }
 
 /// theta = <u^2 + v^2 + w^2>/3 (the mean velocity is zero: momentum is conserved).
