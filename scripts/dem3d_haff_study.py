@@ -48,10 +48,33 @@ def load(tag, key="theta_l"):
     return t, r.mean(axis=0), sem, len(r), meta
 
 
+def critical_length(e, phi=0.05):
+    """Shear-mode critical box side L_c/d of the homogeneous cooling state: the transverse
+    velocity mode grows when (eta/rho) k^2 < zeta/2 (Goldhirsch & Zanetti 1993; Brey, Ruiz-Montero
+    & Cubero 1999), so k_c^2 = zeta rho/(2 eta). Enskog shear viscosity of inelastic spheres in the
+    first Sonine approximation (Garzo & Dufty 1999, d = 3): eta = eta0 eta*, eta0 = (5/(16 d^2))
+    sqrt(m theta/pi), eta* = eta_k* (1 + (4/5) phi g0 (1 + e)) + (3/5) kappa*, eta_k* = (1 - (2/5)(1 +
+    e)(1 - 3e) phi g0)/(nu_eta* - zeta*/2), nu_eta* = g0 (3 - e)(1 + e)/4, kappa* = (128/(5 pi))
+    phi^2 g0 (1 + e)(1 - a2/16), zeta* = (5/12) g0 (1 - e^2)(1 + 3 a2/16), all in units of p/eta0.
+    Then k_c d = n d^3 sqrt(256 pi zeta*/(50 eta*)) and L_c = 2 pi/k_c."""
+    g0 = (1 - phi / 2) / (1 - phi) ** 3
+    zeta = 5 / 12 * g0 * (1 - e * e) * (1 + 3 * a2(e) / 16)
+    nu_eta = g0 * (3 - e) * (1 + e) / 4
+    eta_k = (1 - 0.4 * (1 + e) * (1 - 3 * e) * phi * g0) / (nu_eta - zeta / 2)
+    kappa = 128 / (5 * math.pi) * phi ** 2 * g0 * (1 + e) * (1 - a2(e) / 16)
+    eta = eta_k * (1 + 0.8 * phi * g0 * (1 + e)) + 0.6 * kappa
+    nd3 = 6 * phi / math.pi
+    k_c = nd3 * math.sqrt(256 * math.pi / 25 * zeta / (2 * eta))
+    return 2 * math.pi / k_c
+
+
+for e in (0.9, 0.7):
+    lc = critical_length(e)
+    print(f"e = {e}: L_c = {lc:.1f} d; N = 1000 / 1728 / 8000 cubes are "
+          + " / ".join(f"{(n / (6 * 0.05 / math.pi)) ** (1 / 3) / lc:.2f}" for n in (1000, 1728, 8000)) + " L_c")
+
 CASES = [
     ("e09n12", "e = 0.9, N = 1728, t_c ν0 = 0.01", "C0"),
-    ("e09cf0005", "e = 0.9, N = 1728, t_c ν0 = 0.005 (the test)", "C3"),
-    ("e09cf0003", "e = 0.9, N = 1728, t_c ν0 = 0.003", "C5"),
     ("e07n12", "e = 0.7, N = 1728 (0.73 L_c), t_c ν0 = 0.01", "C1"),
     ("e07n10", "e = 0.7, N = 1000 (0.61 L_c)", "C2"),
     ("e07st100", "e = 0.7, N = 1728, 100 steps/contact", "C4"),
@@ -74,7 +97,7 @@ for ax, e in zip(axes, ("0.9", "0.7")):
     ax.axhline(0, color="k", lw=0.8)
     ax.set_ylabel("θ_local / θ_Haff − 1, %")
     ax.set_title(f"3D DEM cube, φ = 0.05, e = {e}: replica mean ± standard error", fontsize=9)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="lower right")
 axes[1].set_xlabel("t / τ0")
 fig.tight_layout()
 out = os.path.join(ROOT, "docs", "figures", "dem3d_haff_study.png")

@@ -1,9 +1,10 @@
 // Haff's law in the 3D DEM cube (issue #19, labels dem;long): phi = 0.05, frictionless linear
 // contacts, theta(t)/theta0 against 1/(1 + t/tau)^2 at 20 times up to 10 tau0, tau0 =
-// 6/((1 - e^2) nu0) (cube_box.hpp: Haff 1983 with the Enskog frequency, Brilliantov &
-// Poeschel 2004 Eq. 6.22 with g2(sigma) = Carnahan-Starling), tau = tau0/(1 + 3 a2/16) with van
-// Noije & Ernst's 3D a2 (1998 Eq. 4.12 and 4.15; -0.0146 at e = 0.9: -0.27% in the rate), e
-// the restitution the gas's contacts have (phaseAveragedRestitution).
+// 6/((1 - e^2) nu0) (Haff 1983 with the Enskog frequency nu0 = 4 d^2 n g0 sqrt(pi theta0),
+// Carnahan-Starling g0; derived in cube_box.hpp's header), tau = tau0/(1 + 3 a2/16) with the
+// cooling rate's first Sonine correction and van Noije & Ernst's (1998) 3D a2 (dsmc::sonineA2:
+// -0.0146 at e = 0.9, -0.27% in the rate), e the restitution the gas's contacts have
+// (phaseAveragedRestitution).
 //
 // What the DEM cube does beyond this theory (docs/dem.md "3D Haff", measured with
 // tests/dem/haff3d_study.cpp, data in tests/dem/haff3d_study/):
