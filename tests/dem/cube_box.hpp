@@ -120,7 +120,12 @@ inline double headOnRestitution(const Box3d& b, double phase) {
   // Gap closed after 50 + phase steps (or 0.5 d / g for the fixed set-up).
   const double gap = phase < 0.0 ? 0.5 * D3 : g * dt * (50.0 + phase);
   pair->add({{.x = 9.0 * D3, .y = 10.0 * D3, .u = 0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-  pair->add({{.x = 10.0 * D3 + gap, .y = 10.0 * D3, .u = -0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+  pair->add({{.x = 10.0 * D3 + gap,
+              .y = 10.0 * D3,
+              .u = -0.5 * g,
+              .diameter = D3,
+              .density = RHO3,
+              .z = 10.0 * D3}});
   const double t_end = gap / g + 3.0 * t_c + 2.0 * dt;  // meet after gap / g, part after t_c
   while (pair->time() < t_end) pair->step(dt);
   return (pair->parcels().u()[1] - pair->parcels().u()[0]) / g;
@@ -137,10 +142,10 @@ inline double integratedRestitution(const Box3d& b) { return headOnRestitution(b
 /// a gas samples that phase uniformly. The linear law's e does not depend on the speed, so
 /// each collision loses (1 - e(s)^2) m* g_n^2/2 with s independent of g_n: the gas cools as
 /// with e_gas = sqrt(1 - <1 - e(s)^2>_s), averaged here over `phases` onset phases
-/// (midpoint rule). 30 steps per contact: 0.89987 at e = 0.9, 0.69872 at 0.7 (the fixed
-/// phase of integratedRestitution gives 0.89967 and 0.69579, whose 1 - e^2 is 0.2% and 0.8%
-/// too large).
-inline double phaseAveragedRestitution(const Box3d& b, int phases = 40) {
+/// (midpoint rule; e(s) jumps once, so 200 phases put the mean within 5e-5). 30 steps per
+/// contact: 0.89987 at e = 0.9, 0.69872 at 0.7 (the fixed phase of integratedRestitution
+/// gives 0.89967 and 0.69579, whose 1 - e^2 is 0.2% and 0.8% too large).
+inline double phaseAveragedRestitution(const Box3d& b, int phases = 200) {
   double loss = 0.0;
   for (int i = 0; i < phases; ++i) {
     const double e = headOnRestitution(b, (i + 0.5) / phases);

@@ -1,5 +1,14 @@
-// Diagnostics behind docs/dem.md "3D Haff" (issue #19 item): not a test.
-//   dem_haff3d_study restitution E STEPS        e of a head-on pair against the contact's onset phase
+// Diagnostics behind docs/dem.md "3D Haff" (issue #19): not a test; its outputs are
+// tests/dem/haff3d_study/*.txt (README there), plotted by scripts/dem3d_haff_study.py.
+//   dem_haff3d_study restitution E STEPS     head-on e against the contact's onset phase
+//   dem_haff3d_study cool E NSIDE CF STEPS SEED T_TAU0 SAMPLES
+//                                            one cooling replica: theta (local, global), collision
+//                                            frequency and cooling rate over Enskog, a2, impacts,
+//                                            the gas's restitution, the lowest Fourier modes
+//   dem_haff3d_study elastic NSIDE CF STEPS SEED TIMES   elastic cube's frequency over Enskog
+//   dem_haff3d_study oblique E CF STEPS THETA/THETA0 SAMPLES
+//                                            two-body collisions drawn as a gas draws them
+// CF is t_c nu0 (Box3d::contact_fraction). Observers only: nothing here changes a trajectory.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +29,12 @@ double restitutionAtPhase(const Box3d& b, double phase) {
   const int k = 50;
   const double gap = g * dt * (k + phase);
   pair->add({{.x = 9.0 * D3, .y = 10.0 * D3, .u = 0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-  pair->add({{.x = 10.0 * D3 + gap, .y = 10.0 * D3, .u = -0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+  pair->add({{.x = 10.0 * D3 + gap,
+              .y = 10.0 * D3,
+              .u = -0.5 * g,
+              .diameter = D3,
+              .density = RHO3,
+              .z = 10.0 * D3}});
   while (pair->time() < (k + 1) * dt + 3.0 * t_c) pair->step(dt);
   return (pair->parcels().u()[1] - pair->parcels().u()[0]) / g;
 }
@@ -29,7 +43,8 @@ double restitutionAtPhase(const Box3d& b, double phase) {
 /// |n|^2 = n2 (one of each +- pair): transverse and longitudinal |j_k|^2 / (N theta) per
 /// component and S(k) = |rho_k|^2 / N, averaged over the vectors. Equilibrium: all 1.
 struct Modes {
-  double transverse = 0.0, longitudinal = 0.0, density = 0.0, energy = 0.0;  // energy: sum of (|j_k|^2/N)/2 over modes, per particle, / (3 theta /2 )
+  double transverse = 0.0, longitudinal = 0.0, density = 0.0,
+         energy = 0.0;  // energy: sum of (|j_k|^2/N)/2 over modes, per particle, / (3 theta /2 )
 };
 Modes modes(const DemStep& dem, double side, int n2, double theta) {
   const auto& p = dem.parcels();
@@ -55,14 +70,16 @@ Modes modes(const DemStep& dem, double side, int n2, double theta) {
         }
         const double kn = std::sqrt(kx * kx + ky * ky + kz * kz);
         const double e[3] = {kx / kn, ky / kn, kz / kn};
-        const double lr = jr[0] * e[0] + jr[1] * e[1] + jr[2] * e[2], li = ji[0] * e[0] + ji[1] * e[1] + ji[2] * e[2];
+        const double lr = jr[0] * e[0] + jr[1] * e[1] + jr[2] * e[2],
+                     li = ji[0] * e[0] + ji[1] * e[1] + ji[2] * e[2];
         double all = 0.0;
         for (int q = 0; q < 3; ++q) all += jr[q] * jr[q] + ji[q] * ji[q];
         const double lon = lr * lr + li * li;
         out.longitudinal += lon / (n * theta);
         out.transverse += (all - lon) / (2.0 * n * theta);
         out.density += (rr * rr + ri * ri) / n;
-        out.energy += all / n;  // sum over the mode pair (+-k) of |j_k|^2/(2 N^2) per particle x N... see below
+        out.energy +=
+            all / n;  // sum over the mode pair (+-k) of |j_k|^2/(2 N^2) per particle x N... see below
         ++count;
       }
   out.transverse /= count, out.longitudinal /= count, out.density /= count;
@@ -146,11 +163,15 @@ void cool(double e, int n_side, double cf, double steps, std::uint64_t seed, dou
   const double e_int = integratedRestitution(b);
   const double th_g0 = temperature3d(*dem), th_l0 = localTemperature3d(*dem, side, cells);
   const double tau0 = 6.0 / ((1.0 - e_int * e_int) * enskogFrequency(0.05, th_l0));
-  std::printf("# e %g N %g cf %g steps %g seed %llu e_int %.6f cells %d side/d %.3f theta_g0 %.6e theta_l0 %.6e tau0 %.6e dt %.4e\n",
-              e, n, cf, steps, static_cast<unsigned long long>(seed), e_int, cells, side / D3, th_g0, th_l0, tau0,
-              dem->timeStep());
+  std::printf(
+      "# e %g N %g cf %g steps %g seed %llu e_int %.6f cells %d side/d %.3f theta_g0 %.6e theta_l0 %.6e tau0 "
+      "%.6e dt %.4e\n",
+      e, n, cf, steps, static_cast<unsigned long long>(seed), e_int, cells, side / D3, th_g0, th_l0, tau0,
+      dem->timeStep());
   std::printf("# g(contact shell) of the elastic start %.4f\n", contactPairCorrelation(*dem, side));
-  std::printf("t_tau0 theta_g theta_l theta_l2 collisions nu_ratio zeta_ratio a2 T1 L1 S1 E1 T2 L2 S2 E2 gn_ratio gn2_ratio e_gas g_contact\n");
+  std::printf(
+      "t_tau0 theta_g theta_l theta_l2 collisions nu_ratio zeta_ratio a2 T1 L1 S1 E1 T2 L2 S2 E2 gn_ratio "
+      "gn2_ratio e_gas g_contact\n");
   const double t0 = dem->time();
   std::uint64_t c_prev = dem->counters().total_collisions;
   double t_prev = 0.0, ke_prev = kineticEnergyTranslational(*dem), thl_prev = th_l0;
@@ -178,12 +199,14 @@ void cool(double e, int n_side, double cf, double steps, std::uint64_t seed, dou
     // Collision-weighted Maxwell pair: <g_n> = sqrt(pi theta), <g_n^2> = 4 theta; per collision the sum of
     // |v|^2 falls by (1 - e^2) g_n^2 / 2.
     const double e_gas = std::sqrt(std::max(0.0, 1.0 - (ke_prev - ke) / (0.5 * imp.g2)));
-    std::printf("%.4f %.6e %.6e %.6e %llu %.5f %.5f %.5f %.4f %.4f %.4f %.5f %.4f %.4f %.4f %.5f %.5f %.5f %.6f %.4f\n",
-                t / tau0, th_g / th_g0, th_l / th_l0, th_l2 / th_l0, static_cast<unsigned long long>(c - c_prev),
-                nu_meas / nu_th, zeta_meas / zeta_th, sonineA2Measured(*dem), m1.transverse, m1.longitudinal,
-                m1.density, m1.energy, m2.transverse, m2.longitudinal, m2.density, m2.energy,
-                imp.g / imp.count / std::sqrt(riser::core::PI * th_mid), imp.g2 / imp.count / (4.0 * th_mid), e_gas,
-                contactPairCorrelation(*dem, side));
+    std::printf(
+        "%.4f %.6e %.6e %.6e %llu %.5f %.5f %.5f %.4f %.4f %.4f %.5f %.4f %.4f %.4f %.5f %.5f %.5f %.6f "
+        "%.4f\n",
+        t / tau0, th_g / th_g0, th_l / th_l0, th_l2 / th_l0, static_cast<unsigned long long>(c - c_prev),
+        nu_meas / nu_th, zeta_meas / zeta_th, sonineA2Measured(*dem), m1.transverse, m1.longitudinal,
+        m1.density, m1.energy, m2.transverse, m2.longitudinal, m2.density, m2.energy,
+        imp.g / imp.count / std::sqrt(riser::core::PI * th_mid), imp.g2 / imp.count / (4.0 * th_mid), e_gas,
+        contactPairCorrelation(*dem, side));
     std::fflush(stdout);
     c_prev = c, t_prev = t, ke_prev = ke, thl_prev = th_l;
   }
@@ -192,7 +215,8 @@ void cool(double e, int n_side, double cf, double steps, std::uint64_t seed, dou
 /// Elastic cube: collision frequency against Enskog (global theta, conserved) and the impact
 /// statistics over `times` mean free times.
 void elastic(int n_side, double cf, double steps, std::uint64_t seed, double times) {
-  const Box3d b{.n_side = n_side, .phi = 0.05, .e = 1.0, .contact_fraction = cf, .steps = steps, .seed = seed};
+  const Box3d b{
+      .n_side = n_side, .phi = 0.05, .e = 1.0, .contact_fraction = cf, .steps = steps, .seed = seed};
   auto dem = makeBox3d(b);
   const double n = static_cast<double>(dem->parcels().size());
   const double side = std::cbrt(n / numberDensity3(0.05));
@@ -210,10 +234,12 @@ void elastic(int n_side, double cf, double steps, std::uint64_t seed, double tim
     g_sum += contactPairCorrelation(*dem, side), ++g_n;
   }
   const double c = static_cast<double>(dem->counters().total_collisions - c0);
-  std::printf("elastic N %g cf %g steps %g seed %llu collisions %.0f nu/nu_E %.5f +- %.5f <gn>/Maxw %.5f <gn2>/Maxw %.5f g_contact %.4f theta_end/theta0 %.6f\n",
-              n, cf, steps, static_cast<unsigned long long>(seed), c, 2.0 * c / (n * (dem->time() - t0)) / nu,
-              1.0 / std::sqrt(c), imp.g / imp.count / std::sqrt(riser::core::PI * theta), imp.g2 / imp.count / (4.0 * theta),
-              g_sum / g_n, temperature3d(*dem) / theta);
+  std::printf(
+      "elastic N %g cf %g steps %g seed %llu collisions %.0f nu/nu_E %.5f +- %.5f <gn>/Maxw %.5f <gn2>/Maxw "
+      "%.5f g_contact %.4f theta_end/theta0 %.6f\n",
+      n, cf, steps, static_cast<unsigned long long>(seed), c, 2.0 * c / (n * (dem->time() - t0)) / nu,
+      1.0 / std::sqrt(c), imp.g / imp.count / std::sqrt(riser::core::PI * theta),
+      imp.g2 / imp.count / (4.0 * theta), g_sum / g_n, temperature3d(*dem) / theta);
 }
 
 /// Two-body collisions drawn as a gas at temperature theta collides: relative velocity from
@@ -243,20 +269,27 @@ void oblique(double e, double cf, double steps, double theta, int samples) {
     const double phase = rng.uniform();
     const double s0 = std::sqrt(D3 * D3 - bb * bb) + gm * dt * (3.0 + phase);
     // Particle 1 sits ahead of 0 along +x at distance s0 (y offset bb); 0 moves +g/2, 1 moves -g/2.
-    pair->add({{.x = 8.0 * D3, .y = 10.0 * D3, .u = 0.5 * gm, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-    pair->add({{.x = 8.0 * D3 + s0, .y = 10.0 * D3 + bb, .u = -0.5 * gm, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+    pair->add(
+        {{.x = 8.0 * D3, .y = 10.0 * D3, .u = 0.5 * gm, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
+    pair->add({{.x = 8.0 * D3 + s0,
+                .y = 10.0 * D3 + bb,
+                .u = -0.5 * gm,
+                .diameter = D3,
+                .density = RHO3,
+                .z = 10.0 * D3}});
     const double ke0 = 0.5 * m * 2.0 * (0.25 * gm * gm);
     const double t_end = (3.0 + phase + 2.0) * dt + 2.0 * t_c;
     while (pair->time() < t_end) pair->step(dt);
     const auto& p = pair->parcels();
     double ke = 0.0;
-    for (std::size_t k = 0; k < 2; ++k) ke += 0.5 * m * (p.u()[k] * p.u()[k] + p.v()[k] * p.v()[k] + p.w()[k] * p.w()[k]);
+    for (std::size_t k = 0; k < 2; ++k)
+      ke += 0.5 * m * (p.u()[k] * p.u()[k] + p.v()[k] * p.v()[k] + p.w()[k] * p.w()[k]);
     loss += ke0 - ke;
     norm += 0.5 * m_eff * gn * gn;
     loss_head += (1.0 - e * e) * 0.5 * m_eff * gn * gn;
   }
-  std::printf("oblique e %g cf %g steps %g theta/theta0 %g samples %d: e_eff %.6f (1-e_eff^2)/(1-e^2) %.5f\n", e, cf, steps,
-              theta / THETA3, samples, std::sqrt(1.0 - loss / norm), loss / loss_head);
+  std::printf("oblique e %g cf %g steps %g theta/theta0 %g samples %d: e_eff %.6f (1-e_eff^2)/(1-e^2) %.5f\n",
+              e, cf, steps, theta / THETA3, samples, std::sqrt(1.0 - loss / norm), loss / loss_head);
 }
 
 }  // namespace
@@ -275,8 +308,8 @@ int main(int argc, char** argv) {
       s1 += ei / n, s2 += (1.0 - ei * ei) / n;
       if (i % 10 == 0) std::printf("%.4f %.6f\n", ph, ei);
     }
-    std::printf("# mean e %.6f, mean 1-e^2 %.6f -> e_eff %.6f ; analytic 1-e^2 %.6f\n", s1, s2, std::sqrt(1.0 - s2),
-                1.0 - e * e);
+    std::printf("# mean e %.6f, mean 1-e^2 %.6f -> e_eff %.6f ; analytic 1-e^2 %.6f\n", s1, s2,
+                std::sqrt(1.0 - s2), 1.0 - e * e);
     return 0;
   }
   if (what == "cool" && argc >= 9) {
@@ -290,9 +323,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (what == "oblique" && argc >= 7) {
-    oblique(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]) * THETA3, std::atoi(argv[6]));
+    oblique(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]) * THETA3,
+            std::atoi(argv[6]));
     return 0;
   }
-  std::fprintf(stderr, "usage: dem_haff3d_study restitution E STEPS | cool E NSIDE CONTACT_FRACTION STEPS SEED T_TAU0 SAMPLES\n");
+  std::fprintf(stderr,
+               "usage: dem_haff3d_study restitution E STEPS | cool E NSIDE CONTACT_FRACTION STEPS SEED "
+               "T_TAU0 SAMPLES\n");
   return 2;
 }

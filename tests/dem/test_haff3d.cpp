@@ -46,7 +46,8 @@ struct HaffCase {
 /// theta(t_k)/theta0 of one replica at t_k = 10 tau0 k/SAMPLES, tau0 from `e_theory` and
 /// the replica's own theta0.
 std::vector<double> cooling(const HaffCase& c, double e_theory, std::uint64_t seed) {
-  auto dem = makeBox3d({.n_side = c.n_side, .phi = 0.05, .e = c.e, .contact_fraction = c.contact_fraction, .seed = seed});
+  auto dem = makeBox3d(
+      {.n_side = c.n_side, .phi = 0.05, .e = c.e, .contact_fraction = c.contact_fraction, .seed = seed});
   const double side = std::cbrt(static_cast<double>(dem->parcels().size()) / numberDensity3(0.05));
   // Thermal temperature in cells of ~27 particles (~3 mean free paths): the flow of the
   // enhanced shear modes is not temperature.
@@ -88,7 +89,8 @@ HaffResult runHaff(const HaffCase& c) {
     }
   }
   for (int k = 0; k < SAMPLES; ++k) {
-    out.sd.push_back(r > 1.0 ? std::sqrt(std::max(0.0, (sq[k] - out.mean[k] * out.mean[k]) * r / (r - 1.0))) : 0.0);
+    out.sd.push_back(r > 1.0 ? std::sqrt(std::max(0.0, (sq[k] - out.mean[k] * out.mean[k]) * r / (r - 1.0)))
+                             : 0.0);
     out.worst = std::max(out.worst, std::abs(out.mean[k] - 1.0));
     ::testing::Test::RecordProperty("ratio_at_" + std::to_string(k + 1), std::to_string(out.mean[k]));
     ::testing::Test::RecordProperty("sd_at_" + std::to_string(k + 1), std::to_string(out.sd[k]));
