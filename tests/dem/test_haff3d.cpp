@@ -106,13 +106,14 @@ HaffResult runHaff(const HaffCase& c) {
 //    g_n^2 has mean 4 theta), so over one collision time per particle ln E gains a variance
 //    (4/9)(1 - e^2)^2/N, and a kick at s is forgotten as (tau + s)/(tau + t) (Haff's law is
 //    attracted to itself): var ln theta(t) = (4/3)(1 - e^2)(1 - (1 + t/tau)^-2)/N, s.d. 1.2%
-//    at 10 tau0 (measured over 8 replicas at t_c nu0 = 0.01: 0.65-1.2%), 0.6% for the mean of
-//    four, 1.8% at three standard errors;
+//    at 10 tau0 (measured over 8 replicas at t_c nu0 = 0.01: 0.65-1.2%; this test's four:
+//    0.7-2.8%, mean 1.5%), 0.6% for the mean of four, 1.8% at three standard errors;
 //  - soft contacts at t_c nu0 = 0.005: half the ~1.3% (t < 2 tau0) and 0.8% (10 tau0) measured
 //    at 0.01, i.e. <= 0.7%;
 //  - velocity correlations at e = 0.9: <= 0.5% (measured 0.3%).
 // Sum 3.0%. At t_c nu0 = 0.01 eight replicas measured +1.2 to +2.3% (the soft-contact shift
-// on top of the replica error); this test's result: docs/dem.md.
+// on top of the replica error); this test measured (2026-12-18) a worst +1.86%, +1.0 to +1.9%
+// from 1.5 tau0 on (docs/dem.md; 204 s CPU on one thread).
 TEST(Haff3dLong, CubeE09) {
   const HaffResult h = runHaff({.e = 0.9, .contact_fraction = 0.005, .seeds = {31, 32, 33, 34}});
   EXPECT_LT(h.worst, 0.03);
@@ -122,7 +123,7 @@ TEST(Haff3dLong, CubeE09) {
 // than Haff's law by ~3% at 10 tau0 (velocity correlations, 1.5% in the rate, plus the
 // near-critical shear modes of a 0.73 L_c box). Eight replicas of 1728 at t_c nu0 = 0.01
 // measured +3.0% at 10 tau0 with a standard error of 0.55%; the test checks that documented
-// excess, within 3 standard errors of four replicas (3 x 1.6%/2 = 2.4%).
+// excess, within 3 standard errors of four replicas (3 x 1.6%/2 = 2.4%). Measured +2.47%.
 TEST(Haff3dLong, CubeE07ExcessByHand) {
   const HaffResult h = runHaff({.e = 0.7, .contact_fraction = 0.01, .seeds = {31, 32, 33, 34}});
   EXPECT_NEAR(h.mean.back(), 1.030, 0.024);
