@@ -8,12 +8,14 @@
 //   dem_haff3d_study elastic NSIDE CF STEPS SEED TIMES   elastic cube's frequency over Enskog
 //   dem_haff3d_study oblique E CF STEPS THETA/THETA0 SAMPLES
 //                                            two-body collisions drawn as a gas draws them
+//   dem_haff3d_study haff2d NSIDE E CF SEED  the monolayer's fitted tau over Haff's (HaffLong)
 // CF is t_c nu0 (Box3d::contact_fraction). Observers only: nothing here changes a trajectory.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "cooling_box.hpp"
 #include "cube_box.hpp"
 
 using namespace riser::dem::test;
@@ -327,8 +329,15 @@ int main(int argc, char** argv) {
             std::atoi(argv[6]));
     return 0;
   }
+  if (what == "haff2d" && argc >= 6) {  // the monolayer's HaffLong fit (cooling_box.hpp) at any t_c nu0
+    const double r = haffTauRatio(std::atoi(argv[2]), std::atof(argv[3]), std::strtoull(argv[5], nullptr, 10),
+                                  std::atof(argv[4]));
+    std::printf("haff2d n_side %s e %s cf %s seed %s tau_ratio %.5f\n", argv[2], argv[3], argv[4], argv[5],
+                r);
+    return 0;
+  }
   std::fprintf(stderr,
-               "usage: dem_haff3d_study restitution E STEPS | cool E NSIDE CONTACT_FRACTION STEPS SEED "
-               "T_TAU0 SAMPLES\n");
+               "usage: dem_haff3d_study restitution | cool | elastic | oblique | haff2d ... (see the file "
+               "header)\n");
   return 2;
 }
