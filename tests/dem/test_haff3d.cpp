@@ -15,13 +15,14 @@
 //    e = 0.9, t_c nu0 = 0.01). Both scale with v t_c / d, so they fade as the gas cools
 //    (theta/theta0 = 1/121 at 10 tau0) and shrink with stiffer contacts.
 //  - pre-collisional velocity correlations (deterministic dynamics; Soto & Mareschal 2001,
-//    Kawahara & Nakanishi 2004): colliding pairs slightly less frequent and slower than
-//    molecular chaos says. Measured: the DEM cools 1.5% slower at e = 0.7 whatever the contact
+//    Kawahara & Nakanishi, cond-mat/0309130): colliding pairs slightly less frequent and
+//    slower than molecular chaos says. Measured: the DEM cools 1.5% slower at e = 0.7 whatever the contact
 //    stiffness, step or box size, ~0.3% at e = 0.9; DSMC, which has molecular chaos, has none.
 //  - the shear modes of the cooling state (Goldhirsch & Zanetti 1993): unstable beyond L_c =
-//    57 d at e = 0.9 and 36 d at 0.7 (Garzo 2005's Enskog transverse mode, phi = 0.05); the
-//    cube of 1728 is 26 d wide (0.46 L_c at e = 0.9), so they are only enhanced fluctuations,
-//    whose flow the local temperature (velocities relative to their cell's mean) leaves out.
+//    57 d at e = 0.9 and 36 d at 0.7 (Enskog transverse mode, Garzo & Dufty 1999 viscosity,
+//    phi = 0.05: scripts/dem3d_haff_study.py); the cube of 1728 is 26 d wide (0.46 L_c at
+//    e = 0.9), so they are only enhanced fluctuations, whose flow the local temperature
+//    (velocities relative to their cell's mean) leaves out.
 #include <gtest/gtest.h>
 
 #include <cmath>
