@@ -9,6 +9,7 @@
 //   dem_haff3d_study oblique E CF STEPS THETA/THETA0 SAMPLES
 //                                            two-body collisions drawn as a gas draws them
 //   dem_haff3d_study haff2d NSIDE E CF SEED  the monolayer's fitted tau over Haff's (HaffLong)
+//   dem_haff3d_study haff2dlocal NSIDE E CF SEED CELLS   the same with global and local theta
 // CF is t_c nu0 (Box3d::contact_fraction). Observers only: nothing here changes a trajectory.
 #include <cmath>
 #include <cstdio>
@@ -294,6 +295,43 @@ void oblique(double e, double cf, double steps, double theta, int samples) {
               e, cf, steps, theta / THETA3, samples, std::sqrt(1.0 - loss / norm), loss / loss_head);
 }
 
+/// The monolayer's HaffLong fit (cooling_box.hpp haffTauRatio) with the in-plane temperature
+/// taken globally and relative to the mean of each of c x c cells (pooled, unbiased).
+void haff2dLocal(int n_side, double e, double cf, std::uint64_t seed, int c) {
+  auto dem = makeBox(n_side, e, seed, cf);
+  const double side = std::sqrt(n_side * n_side / numberDensity(PHI));
+  auto local = [&] {
+    const auto& p = dem->parcels();
+    std::vector<double> n(c * c, 0.0), su(n), sv(n), s2(n);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      auto cell = [&](double q) { return std::clamp(static_cast<int>(q / side * c), 0, c - 1); };
+      const int b = cell(p.x()[k]) + c * cell(p.y()[k]);
+      n[b] += 1.0, su[b] += p.u()[k], sv[b] += p.v()[k], s2[b] += p.u()[k] * p.u()[k] + p.v()[k] * p.v()[k];
+    }
+    double num = 0.0, dof = 0.0;
+    for (std::size_t b = 0; b < n.size(); ++b) {
+      if (n[b] < 2.0) continue;
+      num += s2[b] - (su[b] * su[b] + sv[b] * sv[b]) / n[b];
+      dof += 2.0 * (n[b] - 1.0);
+    }
+    return num / dof;
+  };
+  const double g0 = inPlaneTemperature(*dem), l0 = local();
+  const double tau_g = 4.0 / ((1.0 - e * e) * collisionFrequency(PHI, g0));
+  const double tau_l = 4.0 / ((1.0 - e * e) * collisionFrequency(PHI, l0));
+  const double t0 = dem->time();
+  double sxx = 0.0, sxy_g = 0.0, sxy_l = 0.0;
+  for (int k = 1; k <= 30; ++k) {
+    while (dem->time() - t0 < 1.5 * tau_g * k / 30) dem->step(dem->timeStep());
+    const double t = dem->time() - t0;
+    sxx += t * t;
+    sxy_g += t * (std::sqrt(g0 / inPlaneTemperature(*dem)) - 1.0);
+    sxy_l += t * (std::sqrt(l0 / local()) - 1.0);
+  }
+  std::printf("haff2d n_side %d e %g cf %g seed %llu cells %d tau_ratio global %.5f local %.5f\n", n_side, e,
+              cf, static_cast<unsigned long long>(seed), c, sxx / sxy_g / tau_g, sxx / sxy_l / tau_l);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -327,6 +365,11 @@ int main(int argc, char** argv) {
   if (what == "oblique" && argc >= 7) {
     oblique(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]) * THETA3,
             std::atoi(argv[6]));
+    return 0;
+  }
+  if (what == "haff2dlocal" && argc >= 7) {
+    haff2dLocal(std::atoi(argv[2]), std::atof(argv[3]), std::atof(argv[4]),
+                std::strtoull(argv[5], nullptr, 10), std::atoi(argv[6]));
     return 0;
   }
   if (what == "haff2d" && argc >= 6) {  // the monolayer's HaffLong fit (cooling_box.hpp) at any t_c nu0
