@@ -5,7 +5,8 @@
 ///   boundaries:
 ///     left:   {type: wall}                         # wall | periodic; slip: false
 ///     right:  {type: wall}
-///     bottom: {type: inlet, gas_velocity: 0.46 m/s} # superficial velocity
+///     bottom: {type: inlet, gas_velocity: 0.46 m/s} # superficial velocity (the mean over the inlet)
+///             # profile: uniform | parabolic (between the left and right walls)
 ///     top:    {type: outlet, pressure: 0 Pa}
 ///     front_back: {type: wall}                     # wall | periodic: the faces z = 0, depth
 /// A wall may move tangentially (`velocity`, the lid of a cavity). Periodic sides come in
@@ -18,12 +19,25 @@ namespace riser::core {
 
 enum class BoundaryKind { Wall, Periodic, Inlet, Outlet };
 
+/// How the inlet's velocity varies across it (x). `gas_velocity` is always the mean.
+enum class InletProfile {
+  Uniform,    ///< v = U everywhere
+  Parabolic,  ///< developed channel flow between the side walls: v = 6 U x (W - x) / W^2, peak 1.5 U
+};
+
 struct Boundary {
   BoundaryKind kind = BoundaryKind::Wall;
   bool slip = false;             ///< wall: free-slip instead of no-slip for the gas
   double wall_velocity = 0.0;    ///< wall: tangential velocity, m/s (moving lid)
-  double gas_velocity = 0.0;     ///< inlet: superficial gas velocity normal to the side, m/s
+  double gas_velocity = 0.0;     ///< inlet: mean superficial gas velocity normal to the side, m/s
+  InletProfile profile = InletProfile::Uniform;  ///< inlet: variation across the side
   double pressure = 0.0;         ///< outlet: static pressure, Pa
+
+  /// Inlet: the mean superficial velocity over the face [x0, x1] of a side of width `width`
+  /// (the profile integrated over the face, so the faces carry exactly gas_velocity x width).
+  double inletVelocity(double x0, double x1, double width) const;
+  /// Inlet: the largest superficial velocity on the side (1.5 gas_velocity when parabolic).
+  double peakInletVelocity() const;
 };
 
 struct Boundaries {

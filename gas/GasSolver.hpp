@@ -212,6 +212,7 @@ class GasSolver {
   std::vector<double> m_gx, m_gy;    // mass fluxes through x- and y-faces, kg/s
   std::vector<double> m_du, m_dv;    // SIMPLEC velocity-correction coefficients
   std::vector<double> m_rhs, m_pc;   // pressure-correction rhs and solution
+  std::vector<double> m_inlet_v;     // superficial inlet velocity per bottom face (the inlet's profile), m/s
   Coefficients m_cu, m_cv;
   double m_time = 0.0;
   long m_step = 0;

@@ -26,6 +26,7 @@ set_tests_properties(Sweep.SlurmJobArrayOnLocalhost PROPERTIES LABELS "app" TIME
 # step is longer than the sampling interval below also gets a shorter step here.
 file(GLOB input_files ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
 set(input_overrides_cylinder_wake_re40 --set gas.time_step=1e-4)
+set(input_overrides_cylinder_wake_re100 --set gas.time_step=1e-4 --set particles.time_step=1e-4)
 foreach(input ${input_files})
   get_filename_component(name ${input} NAME_WE)
   if(name MATCHES "^sweep_")

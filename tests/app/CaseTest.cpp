@@ -133,7 +133,13 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"geometry.obstacles=[{shape: circle, diameter: 2 mm}]"},
             {"geometry.obstacles.0.centre", "required key is missing"}},
         Bad{{"particles.inlet.with_gas_velocity=true"},
-            {"particles.inlet.velocity", "either velocity or with_gas_velocity"}}),
+            {"particles.inlet.velocity", "either velocity or with_gas_velocity"}},
+        // A parabolic inlet: the limits apply to its peak (1.5 x the mean: 14 m/s is CFL 0.7
+        // uniform, 1.05 parabolic), and particles cannot take one gas velocity from it.
+        Bad{{"boundaries.bottom.profile=parabolic", "boundaries.bottom.gas_velocity=14 m/s"},
+            {"boundaries.bottom.gas_velocity", "21 m/s gives a gas Courant number"}},
+        Bad{{"boundaries.bottom.profile=parabolic", "particles.inlet.velocity=", "particles.inlet.with_gas_velocity=true"},
+            {"particles.inlet.with_gas_velocity", "uniform inlet only"}}),
     [](const auto& info) {  // test name from the override: "particles_restitution_1_5"
       std::string name;
       for (char ch : info.param.set.front()) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';

@@ -36,6 +36,28 @@ TEST(Boundaries, RiserDefaultsAndPeriodicBox) {
   EXPECT_TRUE(Boundaries::periodicBox().periodicY());
 }
 
+// boundaries.bottom.profile: parabolic. The faces carry the profile integrated over each
+// face, so their sum is exactly the mean inflow; the peak is 1.5 U (Schaefer & Turek 1996).
+TEST(Boundaries, ParabolicInletCarriesTheMeanFlowExactly) {
+  auto cfg = Config::fromString("boundaries: {bottom: {gas_velocity: 2 m/s, profile: parabolic}}\n");
+  const Boundaries b = Boundaries::fromYaml(cfg.root().child("boundaries"));
+  EXPECT_EQ(b.bottom.profile, InletProfile::Parabolic);
+  EXPECT_DOUBLE_EQ(b.bottom.peakInletVelocity(), 3.0);
+  const double width = 0.41;
+  for (int nx : {3, 41, 82}) {
+    const double dx = width / nx;
+    double flow = 0.0;
+    for (int i = 0; i < nx; ++i) flow += b.bottom.inletVelocity(i * dx, (i + 1) * dx, width) * dx;
+    EXPECT_NEAR(flow, 2.0 * width, 1e-14) << nx;
+  }
+  // one face over the whole side: the mean; a narrow face at the centre: the peak
+  EXPECT_NEAR(b.bottom.inletVelocity(0.0, width, width), 2.0, 1e-15);
+  EXPECT_NEAR(b.bottom.inletVelocity(0.5 * width - 1e-6, 0.5 * width + 1e-6, width), 3.0, 1e-9);
+  Boundary uniform;
+  uniform.gas_velocity = 0.46;
+  EXPECT_EQ(uniform.inletVelocity(0.0, 0.01, width), 0.46);  // exactly: runs without a profile are unchanged
+}
+
 // geometry.obstacles: circles and rectangles with their signed distances, and the three
 // input errors, each at the item's line.
 TEST(Obstacles, ReadWithSignedDistances) {

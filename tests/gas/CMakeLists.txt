@@ -35,3 +35,16 @@ foreach(re 20 40)
 endforeach()
 
 riser_skip_in_sanitizer_build(gas_cavity_tests gas_cavity_tool gas_wake_tests gas_wake_tool)
+
+# Periodic shedding at Re = 100 (Schäfer & Turek 2D-2, Shedding.hpp): the fast check that the
+# shedding starts (label gas) and the Strouhal number on the finer grid (labels "gas;long",
+# registered as the cavity is).
+add_executable(gas_shedding_tests test_shedding.cpp)
+target_link_libraries(gas_shedding_tests PRIVATE riser_gas GTest::gtest GTest::gtest_main riser_warnings)
+add_test(NAME GasShedding.SheddingStarts COMMAND gas_shedding_tests --gtest_filter=GasShedding.SheddingStarts)
+set_tests_properties(GasShedding.SheddingStarts PROPERTIES LABELS "gas" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
+add_test(NAME GasShedding.StrouhalAndForcesMatchSchaferTurek
+         COMMAND gas_shedding_tests --gtest_filter=GasShedding.StrouhalAndForcesMatchSchaferTurek)
+set_tests_properties(GasShedding.StrouhalAndForcesMatchSchaferTurek PROPERTIES LABELS "gas;long" TIMEOUT 3600
+                     ENVIRONMENT "${RISER_TEST_ENV}")
+riser_skip_in_sanitizer_build(gas_shedding_tests)
