@@ -32,6 +32,7 @@ struct SheddingResult {
   double period_spread = 0.0;            ///< (max − min) / mean of the periods in the window
   double drag_mean = 0.0, drag_max = 0.0, lift_max = 0.0, lift_min = 0.0;  ///< over those periods
   int nonconverged = 0;                  ///< steps that ended at max_iterations
+  double last_nonconverged = 0.0;        ///< time of the last of them, s (0: none)
   double seconds = 0.0;
 };
 
@@ -105,7 +106,10 @@ inline SheddingResult runShedding(const SheddingCase& c) {
   const double q = 0.5 * 1.0 * ST_U * ST_U * ST_D * gas.grid().depth;  // ½ ρ U² D depth
   const int steps = static_cast<int>(std::lround(c.end_time / c.time_step));
   for (int n = 1; n <= steps; ++n) {
-    if (!gas.advance().converged) ++r.nonconverged;
+    if (!gas.advance().converged) {
+      ++r.nonconverged;
+      r.last_nonconverged = n * c.time_step;
+    }
     const Eigen::Vector2d f = gas.obstacleForces()[0];
     r.time.push_back(n * c.time_step);
     r.drag.push_back(f.y() / q);
