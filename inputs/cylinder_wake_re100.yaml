@@ -10,8 +10,9 @@
 # 0.295-0.305, C_D,max = 3.22-3.24, C_L,max = 0.99-1.01, with C = 2 F / (rho U^2 D).
 # The channel is vertical (flow in +y, the riser's orientation): the benchmark's x is our y.
 # 8 s (80 D/U) from plug flow: the shedding grows out of the asymmetry by t ~ 3 s and is
-# periodic from ~4 s (T = 0.33 s). D/dx = 10 (41 x 220 cells), dt = 2 ms; about 5 min on one
-# loaded core. The lift is /time_series/obstacle_0_force_x (every step), the drag _force_y;
+# periodic from ~4 s (T = 0.35 s). D/dx = 10 (41 x 220 cells), dt = 2 ms: St = 0.2845; D/dx = 20
+# (--set geometry.nx=82 --set geometry.ny=440): St = 0.2926, 33 min; this input as is: 5 min on
+# one loaded core. The lift is /time_series/obstacle_0_force_x (every step), the drag _force_y;
 # C = F / (0.5 rho U^2 D depth) with depth 1 m. Figures and the Strouhal number:
 #   /usr/bin/python3 scripts/cylinder_wake_re100.py runs/cylinder_wake_re100
 # Run: build/app/riser run inputs/cylinder_wake_re100.yaml --out runs/cylinder_wake_re100
@@ -45,7 +46,7 @@ gas:
   density: 1 kg/m^3         # Schaefer & Turek: rho = 1, nu = 1e-3 m^2/s
   viscosity: 1e-3 Pa s
   gravity: 0 m/s^2          # the force is then the hydrodynamic one alone
-  time_step: 2 ms           # CFL 0.3 at the peak inflow; St is within 0.3 % of dt -> 0 (docs/cylinder-wake.md sec. 6)
+  time_step: 2 ms           # CFL 0.3 at the peak inflow; implicit Euler: St 1.1 % and C_L,max 19 % below dt -> 0 (docs/cylinder-wake.md sec. 6)
   subgrid: {model: none}    # laminar at Re = 100
   initial: {from_inlet: true}    # the parabola in every row
   solver:
