@@ -29,7 +29,8 @@ std::vector<Velocity> gasVelocities(const Case& c) {
   std::vector<Velocity> out;
   if (c.boundaries.bottom.kind == core::BoundaryKind::Inlet) {
     // The peak of the profile (1.5 x the mean when parabolic) is what the limits apply to.
-    out.push_back({sides.child("bottom"), "gas_velocity", c.boundaries.bottom.peakInletVelocity(), c.grid.dy});
+    out.push_back(
+        {sides.child("bottom"), "gas_velocity", c.boundaries.bottom.peakInletVelocity(), c.grid.dy});
   }
   struct Wall {
     const char* side;
@@ -90,11 +91,13 @@ void checkParcelVelocities(const Case& c) {
   const core::Node particles = c.config.root().child("particles");
   const auto& p = c.particles;
   const double cell = std::min(c.grid.dx, c.grid.dy);
-  if (p.inlet.enabled && p.inlet.with_gas_velocity && c.boundaries.bottom.profile != core::InletProfile::Uniform) {
-    // Entering particles take one velocity (ParticleInlet::entryVelocity), the uniform inlet's.
-    particles.child("inlet").fail("with_gas_velocity",
-                                  "entering particles take the gas velocity of a uniform inlet only; "
-                                  "boundaries.bottom.profile is parabolic: give particles.inlet.velocity instead");
+  if (p.inlet.enabled && p.inlet.with_gas_velocity &&
+      c.boundaries.bottom.profile != core::InletProfile::Uniform) {
+    // Entering particles take one velocity (InletParams::entryVelocity), the uniform inlet's.
+    particles.child("inlet").fail(
+        "with_gas_velocity",
+        "entering particles take the gas velocity of a uniform inlet only; "
+        "boundaries.bottom.profile is parabolic: give particles.inlet.velocity instead");
   }
   if (p.inlet.enabled) {  // the inlet's own velocity, or the gas's (with_gas_velocity)
     const double v = p.inlet.entryVelocity(c.boundaries.bottom.gas_velocity);

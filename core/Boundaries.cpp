@@ -24,12 +24,13 @@ Boundary readSide(const Node& side, const std::string& default_type, bool latera
         side.quantity("gas_velocity", "m/s", Range::nonNegative(),
                       "superficial gas velocity entering (interstitial = this / porosity); Mach <= 0.3 and "
                       "gas CFL <= 0.7 (docs/gas.md, Limits)");
-    b.profile = side.choice("profile", {"uniform", "parabolic"}, "uniform",
-                            "inlet velocity across the side: uniform, or parabolic between the left and right "
-                            "walls (developed channel flow, peak 1.5 gas_velocity; Schaefer & Turek 1996)") ==
-                        "parabolic"
-                    ? InletProfile::Parabolic
-                    : InletProfile::Uniform;
+    b.profile =
+        side.choice("profile", {"uniform", "parabolic"}, "uniform",
+                    "inlet velocity across the side: uniform, or parabolic between the left and right "
+                    "walls (developed channel flow, peak 1.5 gas_velocity; Schaefer & Turek 1996)") ==
+                "parabolic"
+            ? InletProfile::Parabolic
+            : InletProfile::Uniform;
   } else {
     b.kind = BoundaryKind::Outlet;
     b.pressure = side.quantity("pressure", "Pa", 0.0, {}, "static outlet pressure (gauge)");
@@ -63,8 +64,9 @@ Boundaries Boundaries::fromYaml(const Node& node) {
   // The parabola is the developed flow between two walls: it vanishes at both sides.
   if (b.bottom.kind == BoundaryKind::Inlet && b.bottom.profile == InletProfile::Parabolic &&
       (b.left.kind != BoundaryKind::Wall || b.left.slip || b.right.slip)) {
-    node.child("bottom").fail("profile", "a parabolic inlet is the developed flow between two no-slip walls: set "
-                                         "left and right to {type: wall} without slip");
+    node.child("bottom").fail("profile",
+                              "a parabolic inlet is the developed flow between two no-slip walls: set "
+                              "left and right to {type: wall} without slip");
   }
   if (b.top.kind == BoundaryKind::Inlet) node.child("top").fail("type", "the inlet is at the bottom (gas flows up, +y)");
   if (b.bottom.kind == BoundaryKind::Outlet) node.child("bottom").fail("type", "the outlet is at the top (gas flows up, +y)");
@@ -76,11 +78,15 @@ double Boundary::inletVelocity(double x0, double x1, double width) const {
   // Schaefer & Turek (1996), inflow U(0, y) = 4 U_m y (H - y) / H^2 with the mean 2 U_m / 3:
   // v(x) = 6 U x (W - x) / W^2, averaged over the face: the antiderivative is
   // 6 U (W x^2 / 2 - x^3 / 3) / W^2.
-  const auto antiderivative = [&](double x) { return 6.0 * gas_velocity * (0.5 * width * x * x - x * x * x / 3.0) / (width * width); };
+  const auto antiderivative = [&](double x) {
+    return 6.0 * gas_velocity * (0.5 * width * x * x - x * x * x / 3.0) / (width * width);
+  };
   return (antiderivative(x1) - antiderivative(x0)) / (x1 - x0);
 }
 
-double Boundary::peakInletVelocity() const { return profile == InletProfile::Parabolic ? 1.5 * gas_velocity : gas_velocity; }
+double Boundary::peakInletVelocity() const {
+  return profile == InletProfile::Parabolic ? 1.5 * gas_velocity : gas_velocity;
+}
 
 Boundaries Boundaries::periodicBox() {
   Boundaries b;

@@ -112,13 +112,15 @@ GasSolver::GasSolver(const core::Grid& grid, const core::Boundaries& bc, const G
   m_inlet_v.assign(static_cast<std::size_t>(nx), 0.0);
   if (bc.bottom.kind == BoundaryKind::Inlet)
     for (int i = 0; i < nx; ++i)
-      m_inlet_v[static_cast<std::size_t>(i)] = bc.bottom.inletVelocity(i * grid.dx, (i + 1) * grid.dx, nx * grid.dx);
+      m_inlet_v[static_cast<std::size_t>(i)] =
+          bc.bottom.inletVelocity(i * grid.dx, (i + 1) * grid.dx, nx * grid.dx);
   // Plug flow copies the inlet's profile into every row (divergence-free: v depends on x only).
   const bool from_inlet = params.initial.from_inlet && bc.bottom.kind == BoundaryKind::Inlet;
   for (int j = 0; j < ny; ++j)
     for (int i = m_iu_lo; i < m_iu_hi; ++i) m_u[iu(i, j)] = u0;
   for (int j = m_jv_lo; j < m_jv_hi; ++j)
-    for (int i = 0; i < nx; ++i) m_v[iv(i, j)] = from_inlet ? m_inlet_v[static_cast<std::size_t>(i)] : params.initial.velocity_y;
+    for (int i = 0; i < nx; ++i)
+      m_v[iv(i, j)] = from_inlet ? m_inlet_v[static_cast<std::size_t>(i)] : params.initial.velocity_y;
   applyBoundaryValues();
   m_p.assign(nc, bc.top.kind == BoundaryKind::Outlet ? bc.top.pressure : 0.0);
   updateFacePorosity();
@@ -288,7 +290,9 @@ void GasSolver::applyBoundaryValues() {
       m_v[iv(i, ny)] = m_v[iv(i, 0)];
       continue;
     }
-    m_v[iv(i, 0)] = m_bc.bottom.kind == BoundaryKind::Inlet ? m_inlet_v[static_cast<std::size_t>(i)] / m_eps[ic(i, 0)] : 0.0;
+    m_v[iv(i, 0)] = m_bc.bottom.kind == BoundaryKind::Inlet
+                        ? m_inlet_v[static_cast<std::size_t>(i)] / m_eps[ic(i, 0)]
+                        : 0.0;
     if (!m_outlet) m_v[iv(i, ny)] = 0.0;
   }
   zeroSolidFaces();
