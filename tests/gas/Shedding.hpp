@@ -31,8 +31,8 @@ struct SheddingResult {
   int periods = 0;                       ///< whole periods in the window
   double period_spread = 0.0;            ///< (max − min) / mean of the periods in the window
   double drag_mean = 0.0, drag_max = 0.0, lift_max = 0.0, lift_min = 0.0;  ///< over those periods
-  int nonconverged = 0;                  ///< steps that ended at max_iterations
-  double last_nonconverged = 0.0;        ///< time of the last of them, s (0: none)
+  int nonconverged = 0;            ///< steps that ended at max_iterations
+  double last_nonconverged = 0.0;  ///< time of the last of them, s (0: none)
   double seconds = 0.0;
 };
 
@@ -40,7 +40,8 @@ constexpr double ST_WIDTH = 0.41, ST_LENGTH = 2.2, ST_D = 0.1, ST_CENTRE = 0.2, 
 
 inline GasSolver schaferTurekSolver(const SheddingCase& c) {
   const double dx = ST_D / c.cells_per_diameter;
-  const int nx = static_cast<int>(std::lround(ST_WIDTH / dx)), ny = static_cast<int>(std::lround(ST_LENGTH / dx));
+  const int nx = static_cast<int>(std::lround(ST_WIDTH / dx)),
+            ny = static_cast<int>(std::lround(ST_LENGTH / dx));
   core::Grid grid = core::Grid::uniform(nx, ny, ST_WIDTH, ST_LENGTH, 1.0);
   grid.obstacles.push_back(core::Obstacle::circle(ST_CENTRE, ST_CENTRE, ST_D));
   core::Boundaries bc;
@@ -55,7 +56,8 @@ inline GasSolver schaferTurekSolver(const SheddingCase& c) {
 }
 
 /// Times where s − mean(s) crosses zero upwards, interpolated linearly between samples.
-inline std::vector<double> upCrossings(const std::vector<double>& t, const std::vector<double>& s, double mean) {
+inline std::vector<double> upCrossings(const std::vector<double>& t, const std::vector<double>& s,
+                                       double mean) {
   std::vector<double> out;
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
     const double a = s[k] - mean, b = s[k + 1] - mean;

@@ -16,7 +16,8 @@ namespace riser::gas::test {
 namespace {
 
 // Schäfer & Turek (1996) Table 4, 2D-2: the band of the reference solutions.
-constexpr double ST_LO = 0.295, ST_HI = 0.305, CD_MAX_LO = 3.22, CD_MAX_HI = 3.24, CL_MAX_LO = 0.99, CL_MAX_HI = 1.01;
+constexpr double ST_LO = 0.295, ST_HI = 0.305, CD_MAX_LO = 3.22, CD_MAX_HI = 3.24, CL_MAX_LO = 0.99,
+                 CL_MAX_HI = 1.01;
 // The discretisation allowances of the D/Δx = 20, Δt = 2 ms run (docs/cylinder-wake.md sec. 6):
 // space, the difference of D/Δx = 10 and 20 at Δt = 2 ms over 2^p − 1 = 3 (Richardson with
 // the order p = 2 of the Shortley–Weller boundary and van Leer; the steady wake's C_D
@@ -29,10 +30,11 @@ constexpr double ST_LO = 0.295, ST_HI = 0.305, CD_MAX_LO = 3.22, CD_MAX_HI = 3.2
 constexpr double ST_TOL = 0.0027 + 0.0031, CD_TOL = 0.113 + 0.067, CL_TOL = 0.020 + 0.198;
 
 void print(const char* name, const SheddingCase& c, const SheddingResult& r) {
-  std::printf("%s: D/dx = %d, dt = %g s, t = %g s: St = %.4f (%d periods, spread %.1e), C_D mean %.4f max %.4f, "
-              "C_L max %.4f min %.4f; %d non-converged steps (last at t = %g s); %.0f s\n",
-              name, c.cells_per_diameter, c.time_step, c.end_time, r.strouhal, r.periods, r.period_spread,
-              r.drag_mean, r.drag_max, r.lift_max, r.lift_min, r.nonconverged, r.last_nonconverged, r.seconds);
+  std::printf(
+      "%s: D/dx = %d, dt = %g s, t = %g s: St = %.4f (%d periods, spread %.1e), C_D mean %.4f max %.4f, "
+      "C_L max %.4f min %.4f; %d non-converged steps (last at t = %g s); %.0f s\n",
+      name, c.cells_per_diameter, c.time_step, c.end_time, r.strouhal, r.periods, r.period_spread,
+      r.drag_mean, r.drag_max, r.lift_max, r.lift_min, r.nonconverged, r.last_nonconverged, r.seconds);
 }
 
 /// Peak-to-peak of the lift over [t0, t1).
