@@ -127,11 +127,20 @@ inline DemShearMeasurement measureDemShear(DemStep& dem, double transient, doubl
     for (double x : v) s += x;
     return s / static_cast<double>(v.size());
   };
-  auto se = [&](const std::vector<double>& v) {
+  auto blockSe = [&](const std::vector<double>& v) {
     const double mu = mean(v);
     double s = 0.0;
     for (double x : v) s += (x - mu) * (x - mu);
     return std::sqrt(s / (static_cast<double>(v.size()) * (static_cast<double>(v.size()) - 1.0)));
+  };
+  // Batch means (Flyvbjerg & Petersen 1989): blocks shorter than the fluctuations' correlation
+  // time give too small an error, blocks twice as long then a larger one. The larger of the
+  // two is used (the temperature of a sheared box of 10^3 spheres wanders over tens of
+  // collisions per particle: with blocks of 10, two runs differed by 6 % at a stated 0.5 %).
+  auto se = [&](const std::vector<double>& v) {
+    std::vector<double> pairs;
+    for (std::size_t k = 0; k + 1 < v.size(); k += 2) pairs.push_back(0.5 * (v[k] + v[k + 1]));
+    return pairs.size() >= 2 ? std::max(blockSe(v), blockSe(pairs)) : blockSe(v);
   };
   DemShearMeasurement r;
   r.theta = mean(theta), r.theta_se = se(theta);
