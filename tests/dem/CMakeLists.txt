@@ -30,13 +30,14 @@ target_link_libraries(dem_haff3d_study PRIVATE riser_dem riser_dsmc riser_warnin
 
 # Simple shear of the 3D cube with Lees-Edwards images (issue #19): the steady theta against
 # Grad x the Enskog transfer factor at phi = 0.05 (e = 0.9, 0.97) and against the DSMC cube at
-# phi = 0.01 (tests/dem/shear_box.hpp).
+# phi = 0.01 (tests/dem/shear_box.hpp). 40-120 s of CPU each; the e = 0.97 case took 889 s of
+# wall time at load 9.
 add_executable(dem_shear_long_tests test_shear_long.cpp)
 target_link_libraries(dem_shear_long_tests PRIVATE riser_dem riser_dsmc GTest::gtest GTest::gtest_main riser_warnings)
 target_compile_definitions(dem_shear_long_tests PRIVATE RISER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(t CubeE09Phi005AgainstEnskog CubeE097Phi005AgainstEnskog DemAndDsmcAgreeAtPhi001)
   add_test(NAME DemShearLong.${t} COMMAND dem_shear_long_tests --gtest_filter=DemShearLong.${t})
-  set_tests_properties(DemShearLong.${t} PROPERTIES LABELS "dem;long" TIMEOUT 900 ENVIRONMENT "${RISER_TEST_ENV}")
+  set_tests_properties(DemShearLong.${t} PROPERTIES LABELS "dem;long" TIMEOUT 1800 ENVIRONMENT "${RISER_TEST_ENV}")
 endforeach()
 
 riser_skip_in_sanitizer_build(dem_long_tests dem_verify dem_haff3d_tests dem_haff3d_study dem_shear_long_tests)

@@ -12,9 +12,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "core/Hdf5.hpp"
 #include "core/Random.hpp"
 #include "core/RandomStreams.hpp"
 #include "dem_test_util.hpp"
@@ -154,6 +157,21 @@ inline double phaseAveragedRestitution(const Box3d& b, int phases = 200) {
     loss += (1.0 - e * e) / phases;
   }
   return std::sqrt(1.0 - loss);
+}
+
+/// Checkpoints `from` into a temporary file `name` and restores it into `into` (a freshly
+/// built box of the same case), the way a restart does.
+inline void restartInto(const DemStep& from, DemStep& into, const std::string& name) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  {
+    core::h5::File f(path, core::h5::Mode::Create);
+    from.save(core::h5::group(f.id(), "dem").id());
+  }
+  {
+    core::h5::File f(path, core::h5::Mode::Read);
+    into.restore(core::h5::openGroup(f.id(), "dem").id());
+  }
+  std::filesystem::remove(path);
 }
 
 /// theta = <u^2 + v^2 + w^2>/3 (the mean velocity is zero: momentum is conserved).

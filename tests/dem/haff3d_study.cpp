@@ -24,24 +24,6 @@ using riser::dem::DemStep;
 
 namespace {
 
-/// Head-on pair whose contact starts at a fraction `phase` of a step (gap closes at t = k dt + phase dt).
-double restitutionAtPhase(const Box3d& b, double phase) {
-  const double t_c = b.contact_fraction / enskogFrequency(b.phi, THETA3);
-  auto pair = emptyBox3d(b, 20.0 * D3, 20.0 * D3, t_c);
-  const double g = 0.1, dt = pair->timeStep();
-  const int k = 50;
-  const double gap = g * dt * (k + phase);
-  pair->add({{.x = 9.0 * D3, .y = 10.0 * D3, .u = 0.5 * g, .diameter = D3, .density = RHO3, .z = 10.0 * D3}});
-  pair->add({{.x = 10.0 * D3 + gap,
-              .y = 10.0 * D3,
-              .u = -0.5 * g,
-              .diameter = D3,
-              .density = RHO3,
-              .z = 10.0 * D3}});
-  while (pair->time() < (k + 1) * dt + 3.0 * t_c) pair->step(dt);
-  return (pair->parcels().u()[1] - pair->parcels().u()[0]) / g;
-}
-
 /// Momentum and density Fourier amplitudes at k = 2 pi n / L for the lattice vectors n with
 /// |n|^2 = n2 (one of each +- pair): transverse and longitudinal |j_k|^2 / (N theta) per
 /// component and S(k) = |rho_k|^2 / N, averaged over the vectors. Equilibrium: all 1.
@@ -344,7 +326,7 @@ int main(int argc, char** argv) {
     const int n = 200;
     for (int i = 0; i < n; ++i) {
       const double ph = (i + 0.5) / n;
-      const double ei = restitutionAtPhase(b, ph);
+      const double ei = headOnRestitution(b, ph);
       s1 += ei / n, s2 += (1.0 - ei * ei) / n;
       if (i % 10 == 0) std::printf("%.4f %.6f\n", ph, ei);
     }

@@ -5,11 +5,9 @@
 #include <omp.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include "core/Config.hpp"
-#include "core/Hdf5.hpp"
 #include "cube_box.hpp"
 #include "dsmc/Verification.hpp"
 
@@ -140,18 +138,10 @@ TEST(DemSlab, RestartIsBitIdentical) {
   auto first = makeBox3d(DENSE_SLAB);
   for (int k = 0; k < 1500; ++k) first->step(first->timeStep());
   ASSERT_GT(first->contacts().size(), 0u);
-  const std::string path = (std::filesystem::temp_directory_path() / "riser_dem3d_restart.h5").string();
-  {
-    core::h5::File f(path, core::h5::Mode::Create);
-    first->save(core::h5::group(f.id(), "dem").id());
-  }
   Box3d other = DENSE_SLAB;
   other.seed = 99;
   auto second = makeBox3d(other);
-  {
-    core::h5::File f(path, core::h5::Mode::Read);
-    second->restore(core::h5::openGroup(f.id(), "dem").id());
-  }
+  restartInto(*first, *second, "riser_dem3d_restart.h5");
   for (int k = 0; k < 1500; ++k) second->step(second->timeStep());
   const auto a = slabState(*straight), b = slabState(*second);
   ASSERT_EQ(a.size(), b.size());

@@ -5,12 +5,10 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <set>
 #include <utility>
 #include <vector>
 
-#include "core/Hdf5.hpp"
 #include "core/Random.hpp"
 #include "core/RandomStreams.hpp"
 #include "dem/NeighbourList.hpp"
@@ -108,24 +106,15 @@ TEST(DemShear, RestartIsBitIdentical) {
   for (int k = 0; k < 3000; ++k) straight->step(straight->timeStep());
   auto first = makeShearedCube(SMALL);
   for (int k = 0; k < 1500; ++k) first->step(first->timeStep());
-  const std::string path = (std::filesystem::temp_directory_path() / "riser_dem_shear_restart.h5").string();
-  {
-    core::h5::File f(path, core::h5::Mode::Create);
-    first->save(core::h5::group(f.id(), "dem").id());
-  }
   Box3d other = SMALL;
   other.seed = 7;
   auto second = makeShearedCube(other);
-  {
-    core::h5::File f(path, core::h5::Mode::Read);
-    second->restore(core::h5::openGroup(f.id(), "dem").id());
-  }
+  restartInto(*first, *second, "riser_dem_shear_restart.h5");
   EXPECT_EQ(second->shearCrossings().up, first->shearCrossings().up);
   for (int k = 0; k < 1500; ++k) second->step(second->timeStep());
   const auto a = state(*straight), b = state(*second);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << "value " << k;
-  std::filesystem::remove(path);
 }
 
 TEST(DemShear, NeedsPeriodicXAndY) {
