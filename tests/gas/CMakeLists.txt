@@ -42,9 +42,13 @@ riser_skip_in_sanitizer_build(gas_cavity_tests gas_cavity_tool gas_wake_tests ga
 add_executable(gas_shedding_tests test_shedding.cpp)
 target_link_libraries(gas_shedding_tests PRIVATE riser_gas GTest::gtest GTest::gtest_main riser_warnings)
 add_test(NAME GasShedding.SheddingStarts COMMAND gas_shedding_tests --gtest_filter=GasShedding.SheddingStarts)
-set_tests_properties(GasShedding.SheddingStarts PROPERTIES LABELS "gas" TIMEOUT 300 ENVIRONMENT "${RISER_TEST_ENV}")
+# The fast check also runs in the sanitizer build (4 x the limit, as riser_add_test gives).
+set(shedding_timeout 300)
+if(RISER_SANITIZE)
+  set(shedding_timeout 1200)
+endif()
+set_tests_properties(GasShedding.SheddingStarts PROPERTIES LABELS "gas" TIMEOUT ${shedding_timeout} ENVIRONMENT "${RISER_TEST_ENV}")
 add_test(NAME GasShedding.StrouhalAndForcesMatchSchaferTurek
          COMMAND gas_shedding_tests --gtest_filter=GasShedding.StrouhalAndForcesMatchSchaferTurek)
 set_tests_properties(GasShedding.StrouhalAndForcesMatchSchaferTurek PROPERTIES LABELS "gas;long" TIMEOUT 3600
                      ENVIRONMENT "${RISER_TEST_ENV}")
-riser_skip_in_sanitizer_build(gas_shedding_tests)
