@@ -31,12 +31,14 @@
 #include "postproc/Analysis.hpp"
 #include "core/RunLock.hpp"
 #include "run_riser.hpp"
+#include "same_datasets.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 using Result = riser::test::RiserResult;  // exit status, stdout and stderr together
+using riser::test::expectSameDatasets;
 
 Result runRiser(const std::string& args) { return riser::test::runRiserCaptured(args); }
 
@@ -362,24 +364,6 @@ TEST(Cli, VerifyRunsThe3dCases) {
     EXPECT_NE(r.output.find("\"passed\": true"), std::string::npos) << r.output;
   }
 }
-
-namespace {
-
-/// Every dataset under `group` of two run files, compared bit for bit.
-void expectSameDatasets(const fs::path& a, const fs::path& b, const std::string& group) {
-  namespace h5 = riser::core::h5;
-  h5::File fa(a.string(), h5::Mode::Read), fb(b.string(), h5::Mode::Read);
-  const auto names = h5::members(fa.id(), group);
-  ASSERT_FALSE(names.empty()) << group;
-  EXPECT_EQ(names, h5::members(fb.id(), group));
-  for (const auto& name : names) {
-    const auto x = h5::readArray(fa.id(), group + "/" + name), y = h5::readArray(fb.id(), group + "/" + name);
-    EXPECT_EQ(x.dims, y.dims) << group << "/" << name;
-    EXPECT_TRUE(x.data == y.data) << group << "/" << name << " differs";
-  }
-}
-
-}  // namespace
 
 // Issue 7: a run stopped at 9 ms and restarted to 20 ms is bit-identical to one that ran
 // 20 ms without stopping (the checkpoint is not on a field-frame boundary on purpose). Parcel

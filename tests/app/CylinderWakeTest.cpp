@@ -21,6 +21,7 @@
 #include "dem/DemStep.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "run_riser.hpp"
+#include "same_datasets.hpp"
 
 using namespace riser;
 namespace fs = std::filesystem;
@@ -141,18 +142,6 @@ std::string setArgs(const std::vector<std::string>& overrides) {
   return s;
 }
 
-void expectSameDatasets(const fs::path& a, const fs::path& b, const std::string& group) {
-  h5::File fa(a.string(), h5::Mode::Read), fb(b.string(), h5::Mode::Read);
-  const auto names = h5::members(fa.id(), group);
-  ASSERT_FALSE(names.empty()) << group;
-  EXPECT_EQ(names, h5::members(fb.id(), group));
-  for (const auto& name : names) {
-    const auto x = h5::readArray(fa.id(), group + "/" + name), y = h5::readArray(fb.id(), group + "/" + name);
-    EXPECT_EQ(x.dims, y.dims) << group << "/" << name;
-    EXPECT_TRUE(x.data == y.data) << group << "/" << name << " differs";
-  }
-}
-
 }  // namespace
 
 TEST(CylinderWake, DemRestartWithObstacleContactsIsBitIdentical) {
@@ -176,7 +165,7 @@ TEST(CylinderWake, DemRestartWithObstacleContactsIsBitIdentical) {
     RecordProperty("cylinder_contacts_at_stop", std::to_string(on_body));
   }
   ASSERT_EQ(test::runRiser("run --restart " + part.string() + " --no-post --set run.end_time=1.2ms"), 0);
-  for (const char* group : {"time_series", "fields"}) expectSameDatasets(full / "run.h5", part / "run.h5", group);
+  for (const char* group : {"time_series", "fields"}) test::expectSameDatasets(full / "run.h5", part / "run.h5", group);
   for (const char* group : {"particles/parcels", "particles/particle_state", "particles/contacts", "particles/counters"})
-    expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", group);
+    test::expectSameDatasets(full / "checkpoint.h5", part / "checkpoint.h5", group);
 }

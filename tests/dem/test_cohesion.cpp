@@ -52,14 +52,9 @@ bool sticks(double v0, double e) {
 }
 
 double bisectCriticalVelocity(double e, double v_guess) {
-  double lo = 0.3 * v_guess, hi = 3.0 * v_guess;
-  EXPECT_TRUE(sticks(lo, e));
-  EXPECT_FALSE(sticks(hi, e));
-  while (hi - lo > 1e-4 * v_guess) {
-    const double mid = 0.5 * (lo + hi);
-    (sticks(mid, e) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  const double v = test::stickingVelocity([e](double u) { return sticks(u, e); }, v_guess, 1e-4);
+  EXPECT_FALSE(std::isnan(v)) << "[0.3, 3] v_guess does not bracket the critical velocity";
+  return v;
 }
 
 class CriticalVelocity : public ::testing::TestWithParam<double> {};

@@ -138,23 +138,10 @@ TEST(ObstacleContact, JkrStickingVelocityOnTheCylinderIsTheWallValue) {
   p.surface_energy = gamma;
   const HertzMindlin law(p);
   const PairProperties pair{test::particleMass(), R_P, Partner::Wall};
-  const double dc = law.breakOverlap(pair);
-  const int n = 2000;
-  double w = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const double weight = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    w -= weight * law.normalForce(dc * (1.0 - static_cast<double>(k) / n), 0.0, pair);
-  }
-  w *= (-dc) / (3.0 * n);
-  const double expected = std::sqrt(2.0 * w / pair.m_eff);
-  double lo = 0.3 * expected, hi = 3.0 * expected;
-  ASSERT_TRUE(sticksOnCylinder(lo, gamma));
-  ASSERT_FALSE(sticksOnCylinder(hi, gamma));
-  while (hi - lo > 1e-3 * expected) {
-    const double mid = 0.5 * (lo + hi);
-    (sticksOnCylinder(mid, gamma) ? lo : hi) = mid;
-  }
-  const double measured = 0.5 * (lo + hi);
+  const double expected = std::sqrt(2.0 * test::jkrHysteresisWork(law, pair) / pair.m_eff);
+  const double measured =
+      test::stickingVelocity([&](double v) { return sticksOnCylinder(v, gamma); }, expected, 1e-3);
+  ASSERT_FALSE(std::isnan(measured)) << "[0.3, 3] v_s does not bracket the sticking velocity";
   EXPECT_NEAR(measured, expected, 0.02 * expected);
   RecordProperty("vs_ratio", std::to_string(measured / expected));
   RecordProperty("vs", std::to_string(expected));
