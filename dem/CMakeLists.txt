@@ -9,6 +9,7 @@ add_library(riser_dem
   DemParams.cpp
   NeighbourList.cpp
   DemStep.cpp
+  DemStepCheckpoint.cpp
   ObstacleContact.cpp
   DemPhase.cpp
 )
